@@ -1,0 +1,83 @@
+cmake_minimum_required(VERSION 3.25)
+# C as well as C++: SUNDIALSConfig.cmake may reference C targets (build-notes.md).
+project(legsim VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LEGSIM_WERROR "Treat compiler warnings as errors" ON)
+option(LEGSIM_BUILD_TESTS "Build the test suite" ON)
+option(LEGSIM_BUILD_BENCH "Build the benchmarks (needs libbenchmark-dev)" ON)
+
+find_package(Eigen3 3.4 CONFIG REQUIRED)
+find_package(fcl 0.7 CONFIG REQUIRED)
+find_package(tomlplusplus 3 CONFIG REQUIRED)
+find_package(CLI11 2 CONFIG REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode>=0.16)
+pkg_get_variable(ODE_PRECISION ode precision)
+if(NOT ODE_PRECISION STREQUAL "dDOUBLE")
+  message(FATAL_ERROR "legsim needs ODE built in double precision, found ${ODE_PRECISION}")
+endif()
+
+# Warnings for our own targets only (third-party headers are included as SYSTEM).
+add_library(legsim_warnings INTERFACE)
+target_compile_options(legsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion $<$<BOOL:${LEGSIM_WERROR}>:-Werror>)
+
+# Shipped scenarios and model data are compiled into the binary, so `legsim` runs anywhere.
+file(GLOB LEGSIM_SCENARIO_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.toml)
+file(GLOB LEGSIM_DATA_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/data/*/*.csv)
+set(LEGSIM_EMBED_CPP ${CMAKE_BINARY_DIR}/generated/EmbeddedFiles.cpp)
+set(LEGSIM_EMBED_LIST ${CMAKE_BINARY_DIR}/generated/embedded_files.txt)
+file(WRITE ${LEGSIM_EMBED_LIST} "${LEGSIM_SCENARIO_FILES};${LEGSIM_DATA_FILES}")
+add_custom_command(
+  OUTPUT ${LEGSIM_EMBED_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${LEGSIM_EMBED_CPP} -DROOT=${CMAKE_SOURCE_DIR}
+          -DLIST=${LEGSIM_EMBED_LIST} -P ${CMAKE_SOURCE_DIR}/cmake/Embed.cmake
+  DEPENDS ${LEGSIM_SCENARIO_FILES} ${LEGSIM_DATA_FILES} ${CMAKE_SOURCE_DIR}/cmake/Embed.cmake
+  COMMENT "Embedding scenarios and model data")
+
+add_library(legsim_lib STATIC
+  core/Units.cpp
+  core/RigidSystem.cpp
+  core/FibrePath.cpp
+  core/Channels.cpp
+  core/Simulation.cpp
+  rigid/SegmentInertia.cpp
+  rigid/LowerLimb.cpp
+  rigid/Ligament.cpp
+  rigid/JointCapsule.cpp
+  rigid/ArticularBushing.cpp
+  rigid/ContactLaw.cpp
+  rigid/CollisionShape.cpp
+  rigid/PaddedContact.cpp
+  rigid/FrictionContact.cpp
+  rigid/Fixtures.cpp
+  injury/KneeMeasures.cpp
+  injury/Summary.cpp
+  input/TomlReader.cpp
+  input/Scenario.cpp
+  input/Embedded.cpp
+  ${LEGSIM_EMBED_CPP})
+target_include_directories(legsim_lib PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(legsim_lib
+  PUBLIC Eigen3::Eigen PkgConfig::ODE fcl tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
+  PRIVATE legsim_warnings)
+
+add_executable(legsim cli/main.cpp)
+target_link_libraries(legsim PRIVATE legsim_lib CLI11::CLI11 legsim_warnings)
+
+if(LEGSIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(LEGSIM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,7 @@
+find_package(benchmark CONFIG QUIET)
+if(NOT benchmark_FOUND)
+  message(STATUS "Google Benchmark not found: bench/ is not built")
+  return()
+endif()
+add_executable(legsim_bench bench_scenarios.cpp)
+target_link_libraries(legsim_bench PRIVATE legsim_lib benchmark::benchmark legsim_warnings)

@@ -1,0 +1,89 @@
+// legsim: the command-line front end. `legsim run [SCENARIO]`, `legsim list`, `legsim --help`.
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "core/Error.h"
+#include "core/Simulation.h"
+#include "injury/Summary.h"
+#include "input/Scenario.h"
+
+namespace {
+
+int runScenario(const std::string& scenario, const std::string& outDir,
+                const std::vector<std::string>& overrides, bool quiet) {
+  using namespace legsim;
+  auto model = loadScenarioFile(scenario.empty() ? kDefaultScenario : scenario, overrides);
+  std::filesystem::create_directories(outDir);
+  std::ofstream log(outDir + "/run.log");
+  log << "scenario " << model->name << "\n" << model->description << "\n";
+  log << "time step " << model->timeStep << " s, end time " << model->endTime << " s, bodies "
+      << model->bodies.size() << ", force elements " << model->elements.size() << "\n";
+  for (const auto& o : overrides) log << "override " << o << "\n";
+  Simulation sim(*model);
+  sim.recorder().open(outDir + "/channels.csv");
+  RunStatus status;
+  auto start = std::chrono::steady_clock::now();
+  auto lastReport = start;
+  auto progress = [&](double t) {
+    auto now = std::chrono::steady_clock::now();
+    if (quiet || now - start < std::chrono::seconds(3) || now - lastReport < std::chrono::seconds(1)) return;
+    lastReport = now;
+    double elapsed = std::chrono::duration<double>(now - start).count();
+    std::fprintf(stderr, "\r  t = %6.1f ms of %6.1f ms (%3.0f %%), %.0f s left   ", t * 1e3,
+                 model->endTime * 1e3, 100 * t / model->endTime, elapsed * (model->endTime / t - 1));
+  };
+  try {
+    sim.run(progress);
+  } catch (const DivergenceError& e) {
+    status.completed = false;
+    status.message = e.what();
+  }
+  status.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  sim.recorder().close();
+  writeSummary(sim, status, outDir + "/summary.json");
+  std::string table = summaryTable(sim, status);
+  log << table;
+  std::cout << table << "outputs in " << outDir << "/ (channels.csv, summary.json, run.log)\n";
+  if (!status.completed) {
+    std::cerr << "legsim: " << status.message << "; outputs up to then are kept in " << outDir << "\n";
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"legsim: reduced-order multibody injury model of the human lower limb in impacts"};
+  app.require_subcommand(1);
+  std::string scenario, outDir = "out";
+  std::vector<std::string> overrides;
+  bool quiet = false;
+  auto* run = app.add_subcommand("run", "run a scenario (a TOML file or a built-in name; none: the default)");
+  run->add_option("scenario", scenario, "scenario file or built-in scenario name");
+  run->add_option("--out", outDir, "output directory (default: out)");
+  run->add_option("--set", overrides, "override a scenario key, e.g. --set impactors[0].speed=\"40 km/h\"");
+  run->add_flag("--quiet", quiet, "no progress display");
+  auto* list = app.add_subcommand("list", "list the built-in scenarios");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (list->parsed()) {
+      for (const auto& s : legsim::builtinScenarios())
+        std::printf("%-34s %s%s\n", s.name.c_str(), s.summary.c_str(),
+                    s.name == legsim::kDefaultScenario ? " [default]" : "");
+      return 0;
+    }
+    return runScenario(scenario, outDir, overrides, quiet);
+  } catch (const legsim::InputError& e) {
+    std::cerr << "legsim: input error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "legsim: error: " << e.what() << "\n";
+    return 1;
+  }
+}

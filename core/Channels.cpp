@@ -1,0 +1,61 @@
+#include "core/Channels.h"
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+namespace legsim {
+
+int ChannelRecorder::add(const std::vector<ChannelSpec>& specs) {
+  int first = size();
+  for (const auto& s : specs) {
+    specs_.push_back(s);
+    values_.push_back(0.0);
+    peaks_.push_back({});
+  }
+  return first;
+}
+
+int ChannelRecorder::find(const std::string& name) const {
+  for (int i = 0; i < size(); ++i)
+    if (specs_[i].name == name) return i;
+  return -1;
+}
+
+void ChannelRecorder::open(const std::string& path) {
+  file_ = std::fopen(path.c_str(), "w");
+  if (!file_) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+  std::fprintf(file_, "time [s]");
+  for (const auto& s : specs_) std::fprintf(file_, ",%s [%s]", s.name.c_str(), s.unit.c_str());
+  std::fprintf(file_, "\n");
+  std::fflush(file_);
+}
+
+void ChannelRecorder::updatePeaks(double t) {
+  for (size_t i = 0; i < values_.size(); ++i) {
+    ChannelPeak& p = peaks_[i];
+    double v = values_[i];
+    if (!p.seen || v > p.maxValue) p.maxValue = v, p.maxTime = t;
+    if (!p.seen || v < p.minValue) p.minValue = v, p.minTime = t;
+    p.seen = true;
+  }
+}
+
+void ChannelRecorder::writeRow(double t) {
+  if (!file_) return;
+  std::fprintf(file_, "%.9g", t);
+  for (double v : values_) std::fprintf(file_, ",%.9g", v);
+  std::fprintf(file_, "\n");
+  // Flush regularly: a run that diverges or is killed keeps what it wrote.
+  if (++rowsSinceFlush_ >= 50) {
+    std::fflush(file_);
+    rowsSinceFlush_ = 0;
+  }
+}
+
+void ChannelRecorder::close() {
+  if (file_) std::fclose(file_);
+  file_ = nullptr;
+}
+
+}  // namespace legsim

@@ -1,0 +1,48 @@
+#pragma once
+// Output channels: named time histories with their SI unit. Every step refreshes all channel values;
+// the recorder writes a row to channels.csv at the output interval and keeps peaks at every step.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace legsim {
+
+struct ChannelSpec {
+  std::string name;  // e.g. "impactor.force"
+  std::string unit;  // SI symbol, e.g. "N", "m", "rad", "1"
+};
+
+struct ChannelPeak {
+  double maxValue = 0.0, maxTime = 0.0;  // largest value and when
+  double minValue = 0.0, minTime = 0.0;  // smallest value and when
+  bool seen = false;
+};
+
+class ChannelRecorder {
+ public:
+  // Registers the channels; returns the index of the first one.
+  int add(const std::vector<ChannelSpec>& specs);
+  int size() const { return static_cast<int>(specs_.size()); }
+  const ChannelSpec& spec(int i) const { return specs_[i]; }
+  int find(const std::string& name) const;  // -1 when absent
+
+  double* values() { return values_.data(); }
+  const std::vector<double>& currentValues() const { return values_; }
+  const ChannelPeak& peak(int i) const { return peaks_[i]; }
+
+  // Opens channels.csv and writes the header "time [s],name [unit],...". Throws std::runtime_error.
+  void open(const std::string& path);
+  void updatePeaks(double t);
+  void writeRow(double t);  // flushed so that a crash keeps what was written
+  void close();
+  ~ChannelRecorder() { close(); }
+
+ private:
+  std::vector<ChannelSpec> specs_;
+  std::vector<double> values_;
+  std::vector<ChannelPeak> peaks_;
+  std::FILE* file_ = nullptr;
+  int rowsSinceFlush_ = 0;
+};
+
+}  // namespace legsim

@@ -1,0 +1,61 @@
+#pragma once
+// The one interface every force element implements (ligament, capsule, articular contact, padded
+// contact, applied load, and later Hill muscles and FE ties). An element is part of the immutable
+// Model; whatever it must remember between steps (damage, maximum deflection, last force for output)
+// lives in its slice of the history array that the Simulation owns (style.md §1-2).
+#include <string>
+#include <vector>
+
+#include "core/Channels.h"
+#include "core/RigidSystem.h"
+
+namespace legsim {
+
+struct StepContext {
+  double t = 0.0;  // time at the start of the step, s
+  double h = 0.0;  // step size, s
+};
+
+// Energy bookkeeping of one element at the current state (J, W). The scenario's energy balance is
+// kinetic + gravity + sum(stored) + sum(dissipated) - input work - constraint work = constant.
+struct EnergyReport {
+  double stored = 0.0;            // recoverable elastic energy now, J
+  double dissipatedState = 0.0;   // energy already lost that is a function of history (hysteresis,
+                                  // damage), J
+  double dissipationPower = 0.0;  // rate of viscous dissipation now (>= 0), W; integrated by Simulation
+  double inputPower = 0.0;        // power delivered by an external agent (preloads), W
+};
+
+// Something that happened during a run, for summary.json (e.g. a ligament bundle failing).
+struct ElementEvent {
+  std::string element;  // element name, e.g. "right.ACL"
+  std::string what;     // e.g. "bundle ACLam3 failed (strain 0.21)"
+  double time = 0.0;    // s
+};
+
+class ForceElement {
+ public:
+  explicit ForceElement(std::string name) : name_(std::move(name)) {}
+  virtual ~ForceElement() = default;
+  const std::string& name() const { return name_; }
+
+  // Number of history doubles this element owns, and their initial values for the initial state.
+  virtual int historySize() const { return 0; }
+  virtual void initHistory(const RigidSystem& /*sys*/, double* /*history*/) const {}
+
+  // Adds the element's forces for the state at the start of the step onto the bodies, advances its
+  // history over the step and reports its energy. Must not throw on physical states.
+  virtual EnergyReport apply(RigidSystem& sys, double* history, const StepContext& ctx) const = 0;
+
+  // Output channels, refreshed from history after every step.
+  virtual void listChannels(std::vector<ChannelSpec>& /*out*/) const {}
+  virtual void sampleChannels(const double* /*history*/, double* /*out*/) const {}
+
+  // Events recorded in history (failures), read once at the end of a run.
+  virtual void listEvents(const double* /*history*/, std::vector<ElementEvent>& /*out*/) const {}
+
+ private:
+  std::string name_;
+};
+
+}  // namespace legsim

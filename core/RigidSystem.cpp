@@ -1,0 +1,180 @@
+#include "core/RigidSystem.h"
+
+#include <cmath>
+
+#include "core/Error.h"
+
+namespace legsim {
+namespace {
+
+Vec3 toVec(const dReal* v) { return Vec3(v[0], v[1], v[2]); }
+
+Mat3 toMat(const dReal* r) {  // ODE stores 3x4 row-major rotation matrices
+  Mat3 m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) = r[4 * i + j];
+  return m;
+}
+
+}  // namespace
+
+namespace {
+// ODE needs one initialisation per process before any world is made; thread-safe static init.
+dWorldID createWorld() {
+  static const bool initialised = dInitODE2(0) != 0;
+  LEGSIM_ASSERT(initialised, "ODE failed to initialise");
+  return dWorldCreate();
+}
+}  // namespace
+
+RigidSystem::RigidSystem(const Vec3& gravity_W) : world_(createWorld()), gravity_(gravity_W) {
+  dWorldSetGravity(world_, gravity_W.x(), gravity_W.y(), gravity_W.z());
+  // No hidden damping or auto-disable: every dissipation in legsim is an element that reports it.
+  dWorldSetAutoDisableFlag(world_, 0);
+  dWorldSetLinearDamping(world_, 0.0);
+  dWorldSetAngularDamping(world_, 0.0);
+  dWorldSetMaxAngularSpeed(world_, dInfinity);
+}
+
+RigidSystem::~RigidSystem() { dWorldDestroy(world_); }
+
+int RigidSystem::addBody(const std::string& name, const BodyInertia& in, const Vec3& p_WB,
+                         const Mat3& R_WB) {
+  LEGSIM_ASSERT(in.mass > 0.0, "body " + name + " needs a positive mass");
+  dBodyID id = dBodyCreate(world_);
+  dMass m;
+  dMassSetZero(&m);
+  // ODE requires the CoM at the body origin: inertia is given about the CoM.
+  dMassSetParameters(&m, in.mass, 0, 0, 0, in.I_Com(0, 0), in.I_Com(1, 1), in.I_Com(2, 2),
+                     in.I_Com(0, 1), in.I_Com(0, 2), in.I_Com(1, 2));
+  LEGSIM_ASSERT(dMassCheck(&m), "body " + name + ": inertia is not physically valid");
+  dBodySetMass(id, &m);
+  dBodySetGyroscopicMode(id, 1);
+  bodies_.push_back({name, id, in});
+  setPose(bodyCount() - 1, p_WB, R_WB);
+  return bodyCount() - 1;
+}
+
+int RigidSystem::findBody(const std::string& name) const {
+  for (int b = 0; b < bodyCount(); ++b)
+    if (bodies_[b].name == name) return b;
+  return -2;
+}
+
+Mat3 RigidSystem::R_WB(int b) const {
+  return b == kGround ? Mat3::Identity() : toMat(dBodyGetRotation(bodies_[b].id));
+}
+
+Vec3 RigidSystem::comPosition(int b) const {
+  return b == kGround ? Vec3::Zero() : toVec(dBodyGetPosition(bodies_[b].id));
+}
+
+Vec3 RigidSystem::p_WB(int b) const {
+  if (b == kGround) return Vec3::Zero();
+  return comPosition(b) - R_WB(b) * bodies_[b].inertia.p_BCom;
+}
+
+Vec3 RigidSystem::pointWorld(int b, const Vec3& p_BQ) const {
+  if (b == kGround) return p_BQ;
+  return comPosition(b) + R_WB(b) * (p_BQ - bodies_[b].inertia.p_BCom);
+}
+
+Vec3 RigidSystem::comVelocity(int b) const {
+  return b == kGround ? Vec3::Zero() : toVec(dBodyGetLinearVel(bodies_[b].id));
+}
+
+Vec3 RigidSystem::angularVelocity(int b) const {
+  return b == kGround ? Vec3::Zero() : toVec(dBodyGetAngularVel(bodies_[b].id));
+}
+
+Vec3 RigidSystem::pointVelocity(int b, const Vec3& p_BQ) const {
+  if (b == kGround) return Vec3::Zero();
+  Vec3 r = R_WB(b) * (p_BQ - bodies_[b].inertia.p_BCom);
+  return comVelocity(b) + angularVelocity(b).cross(r);
+}
+
+void RigidSystem::setPose(int b, const Vec3& p_WB, const Mat3& R_WB) {
+  dMatrix3 r;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r[4 * i + j] = R_WB(i, j);
+    r[4 * i + 3] = 0.0;
+  }
+  dBodySetRotation(bodies_[b].id, r);
+  Vec3 c = p_WB + R_WB * bodies_[b].inertia.p_BCom;
+  dBodySetPosition(bodies_[b].id, c.x(), c.y(), c.z());
+}
+
+void RigidSystem::setVelocity(int b, const Vec3& v, const Vec3& w) {
+  dBodySetLinearVel(bodies_[b].id, v.x(), v.y(), v.z());
+  dBodySetAngularVel(bodies_[b].id, w.x(), w.y(), w.z());
+}
+
+void RigidSystem::setKinematic(int b, bool kinematic) {
+  if (kinematic)
+    dBodySetKinematic(bodies_[b].id);
+  else
+    dBodySetDynamic(bodies_[b].id);
+}
+
+void RigidSystem::addForceAtPoint(int b, const Vec3& f, const Vec3& p) {
+  if (b == kGround) return;
+  dBodyAddForceAtPos(bodies_[b].id, f.x(), f.y(), f.z(), p.x(), p.y(), p.z());
+}
+
+void RigidSystem::addTorque(int b, const Vec3& t) {
+  if (b == kGround) return;
+  dBodyAddTorque(bodies_[b].id, t.x(), t.y(), t.z());
+}
+
+double RigidSystem::kineticEnergy() const {
+  double e = 0.0;
+  for (int b = 0; b < bodyCount(); ++b) {
+    if (dBodyIsKinematic(bodies_[b].id)) continue;  // prescribed bodies: their work is input work
+    Vec3 v = comVelocity(b);
+    Vec3 w_B = R_WB(b).transpose() * angularVelocity(b);
+    e += 0.5 * bodies_[b].inertia.mass * v.squaredNorm() + 0.5 * w_B.dot(bodies_[b].inertia.I_Com * w_B);
+  }
+  return e;
+}
+
+double RigidSystem::gravityPotential() const {
+  double e = 0.0;
+  for (int b = 0; b < bodyCount(); ++b) {
+    if (dBodyIsKinematic(bodies_[b].id)) continue;
+    e -= bodies_[b].inertia.mass * gravity_.dot(comPosition(b));
+  }
+  return e;
+}
+
+Vec3 RigidSystem::linearMomentum() const {
+  Vec3 p = Vec3::Zero();
+  for (int b = 0; b < bodyCount(); ++b) p += bodies_[b].inertia.mass * comVelocity(b);
+  return p;
+}
+
+Vec3 RigidSystem::angularMomentum(const Vec3& p_WO) const {
+  Vec3 h = Vec3::Zero();
+  for (int b = 0; b < bodyCount(); ++b) {
+    Mat3 R = R_WB(b);
+    Mat3 I_W = R * bodies_[b].inertia.I_Com * R.transpose();
+    h += I_W * angularVelocity(b) +
+         (comPosition(b) - p_WO).cross(bodies_[b].inertia.mass * comVelocity(b));
+  }
+  return h;
+}
+
+bool RigidSystem::finite() const {
+  for (const auto& body : bodies_) {
+    const dReal* arrays[] = {dBodyGetPosition(body.id), dBodyGetLinearVel(body.id),
+                             dBodyGetAngularVel(body.id)};
+    for (const dReal* a : arrays)
+      for (int i = 0; i < 3; ++i)
+        if (!std::isfinite(a[i])) return false;
+    const dReal* q = dBodyGetQuaternion(body.id);
+    for (int i = 0; i < 4; ++i)
+      if (!std::isfinite(q[i])) return false;
+  }
+  return true;
+}
+
+}  // namespace legsim

@@ -1,0 +1,263 @@
+#include "core/Simulation.h"
+
+#include <cmath>
+
+#include "core/Error.h"
+
+namespace legsim {
+
+int Model::findBody(const std::string& body) const {
+  for (size_t i = 0; i < bodies.size(); ++i)
+    if (bodies[i].name == body) return static_cast<int>(i);
+  return -2;
+}
+
+Simulation::Simulation(const Model& model)
+    : model_(model), sys_(std::make_unique<RigidSystem>(model.gravity)) {
+  // Hard joints (rig fixtures, glue) are stiff: small CFM, the usual ERP.
+  dWorldSetERP(sys_->world(), 0.2);
+  dWorldSetCFM(sys_->world(), 1e-10);
+  for (const BodySpec& b : model_.bodies) {
+    int i = sys_->addBody(b.name, b.inertia, b.p_WB, b.R_WB);
+    sys_->setVelocity(i, b.v_WCom, b.w_WB);
+    if (b.kinematic) sys_->setKinematic(i, true);
+  }
+  int total = 0;
+  for (const auto& e : model_.elements) {
+    historyOffset_.push_back(total);
+    total += e->historySize();
+  }
+  history_.assign(total, 0.0);
+  for (size_t i = 0; i < model_.elements.size(); ++i)
+    model_.elements[i]->initHistory(*sys_, history_.data() + historyOffset_[i]);
+  createFixtures();
+  contactGroup_ = dJointGroupCreate(0);
+  contactForce_.assign(model_.frictionContacts.size(), 0.0);
+
+  // Channels: elements, probes, friction contacts, energy.
+  std::vector<ChannelSpec> specs;
+  for (const auto& e : model_.elements) {
+    channelOffset_.push_back(static_cast<int>(specs.size()));
+    e->listChannels(specs);
+  }
+  for (const auto& p : model_.probes) {
+    channelOffset_.push_back(static_cast<int>(specs.size()));
+    p->listChannels(specs);
+  }
+  for (const auto& c : model_.frictionContacts) specs.push_back({c.name + ".normal_force", "N"});
+  specs.push_back({"energy.kinetic", "J"});
+  specs.push_back({"energy.stored", "J"});
+  specs.push_back({"energy.dissipated", "J"});
+  specs.push_back({"energy.balance_error", "J"});
+  recorder_.add(specs);
+
+  // Initial energy: nothing dissipated, no work done yet.
+  double stored = 0.0;
+  {
+    // Evaluate stored energy without applying forces to the bodies: apply, then clear the forces.
+    StepContext ctx{0.0, model_.timeStep};
+    std::vector<double> copy = history_;
+    for (size_t i = 0; i < model_.elements.size(); ++i)
+      stored += model_.elements[i]->apply(*sys_, copy.data() + historyOffset_[i], ctx).stored;
+    for (int b = 0; b < sys_->bodyCount(); ++b) {
+      dBodySetForce(sys_->odeBody(b), 0, 0, 0);
+      dBodySetTorque(sys_->odeBody(b), 0, 0, 0);
+    }
+  }
+  energy_.kinetic = sys_->kineticEnergy();
+  energy_.gravity = sys_->gravityPotential();
+  energy_.stored = stored;
+  energy_.initial = energy_.kinetic + energy_.gravity + stored;
+  energyScale_ = energy_.kinetic + stored + 1.0;
+  sampleChannels();
+}
+
+Simulation::~Simulation() {
+  dJointGroupDestroy(contactGroup_);
+  for (dJointID j : fixtureJoints_) dJointDestroy(j);
+}
+
+void Simulation::createFixtures() {
+  fixtureFeedback_.assign(model_.fixtures.size(), dJointFeedback{});
+  dWorldID w = sys_->world();
+  for (size_t i = 0; i < model_.fixtures.size(); ++i) {
+    const FixtureSpec& f = model_.fixtures[i];
+    dBodyID a = sys_->odeBody(f.body), b = sys_->odeBody(f.other);
+    dJointID j = nullptr;
+    switch (f.kind) {
+      case FixtureSpec::Kind::Clamp:
+      case FixtureSpec::Kind::Glue:
+        j = dJointCreateFixed(w, nullptr);
+        dJointAttach(j, a, b);
+        dJointSetFixed(j);
+        break;
+      case FixtureSpec::Kind::Pin:
+        j = dJointCreateBall(w, nullptr);
+        dJointAttach(j, a, b);
+        dJointSetBallAnchor(j, f.p_W.x(), f.p_W.y(), f.p_W.z());
+        break;
+      case FixtureSpec::Kind::Slider:
+        j = dJointCreateSlider(w, nullptr);
+        dJointAttach(j, a, b);
+        dJointSetSliderAxis(j, f.axis_W.x(), f.axis_W.y(), f.axis_W.z());
+        break;
+      case FixtureSpec::Kind::Hinge:
+        j = dJointCreateHinge(w, nullptr);
+        dJointAttach(j, a, b);
+        dJointSetHingeAnchor(j, f.p_W.x(), f.p_W.y(), f.p_W.z());
+        dJointSetHingeAxis(j, f.axis_W.x(), f.axis_W.y(), f.axis_W.z());
+        break;
+    }
+    dJointSetFeedback(j, &fixtureFeedback_[i]);
+    fixtureJoints_.push_back(j);
+  }
+}
+
+void Simulation::createContactJoints() {
+  dJointGroupEmpty(contactGroup_);
+  contactJoints_.clear();
+  contactFeedback_.clear();
+  constexpr int kMax = 4;
+  ContactPoint points[kMax];
+  // Reserve so feedback addresses stay valid while ODE writes them.
+  contactFeedback_.reserve(kMax * model_.frictionContacts.size());
+  for (size_t i = 0; i < model_.frictionContacts.size(); ++i) {
+    const FrictionContactPair& pair = model_.frictionContacts[i];
+    int n = collideShapes(*sys_, pair.a, pair.b, points, kMax);
+    double erp = 0.0, cfm = 0.0;
+    softContactParameters(pair.stiffness, pair.damping, model_.timeStep, erp, cfm);
+    for (int k = 0; k < n; ++k) {
+      dContact c{};
+      c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+      c.surface.mu = pair.friction;
+      c.surface.soft_erp = erp;
+      c.surface.soft_cfm = cfm;
+      // ODE's normal points into body 1 (shape a); FCL's points from a to b.
+      Vec3 n_W = -points[k].n_W;
+      for (int d = 0; d < 3; ++d) {
+        c.geom.pos[d] = points[k].p_W[d];
+        c.geom.normal[d] = n_W[d];
+      }
+      c.geom.depth = points[k].depth;
+      dJointID j = dJointCreateContact(sys_->world(), contactGroup_, &c);
+      dJointAttach(j, sys_->odeBody(pair.a.body), sys_->odeBody(pair.b.body));
+      contactFeedback_.push_back({});
+      dJointSetFeedback(j, &contactFeedback_.back());
+      contactJoints_.push_back(j);
+    }
+  }
+}
+
+void Simulation::step() {
+  const double h = model_.timeStep;
+  createContactJoints();
+  StepContext ctx{time_, h};
+  double stored = 0.0, dissState = 0.0, dissPower = 0.0, inputPower = 0.0;
+  for (size_t i = 0; i < model_.elements.size(); ++i) {
+    EnergyReport r = model_.elements[i]->apply(*sys_, history_.data() + historyOffset_[i], ctx);
+    stored += r.stored;
+    dissState += r.dissipatedState;
+    dissPower += r.dissipationPower;
+    inputPower += r.inputPower;
+  }
+  int nb = sys_->bodyCount();
+  std::vector<Vec3> v0(nb), w0(nb);
+  for (int b = 0; b < nb; ++b) v0[b] = sys_->comVelocity(b), w0[b] = sys_->angularVelocity(b);
+  energy_.stored = stored;  // stored energy of the state the forces were evaluated at
+  dWorldStep(sys_->world(), h);
+  time_ += h;
+  ++steps_;
+  if (!sys_->finite()) throw DivergenceError(time_, "a body state became NaN or infinite");
+  accountEnergy(v0, w0, dissState, dissPower, inputPower);
+  sampleChannels();
+  recorder_.updatePeaks(time_);
+}
+
+void Simulation::accountEnergy(const std::vector<Vec3>& v0, const std::vector<Vec3>& w0,
+                               double dissState, double dissPower, double inputPower) {
+  const double h = model_.timeStep;
+  auto jointWork = [&](dJointID j, const dJointFeedback& fb) {
+    double p = 0.0;
+    for (int side = 0; side < 2; ++side) {
+      dBodyID body = dJointGetBody(j, side);
+      if (!body || dBodyIsKinematic(body)) continue;
+      int b = -1;
+      for (int k = 0; k < sys_->bodyCount(); ++k)
+        if (sys_->odeBody(k) == body) b = k;
+      const dReal* f = side == 0 ? fb.f1 : fb.f2;
+      const dReal* t = side == 0 ? fb.t1 : fb.t2;
+      Vec3 v = 0.5 * (v0[b] + sys_->comVelocity(b)), w = 0.5 * (w0[b] + sys_->angularVelocity(b));
+      p += Vec3(f[0], f[1], f[2]).dot(v) + Vec3(t[0], t[1], t[2]).dot(w);
+    }
+    return p * h;
+  };
+  for (size_t i = 0; i < fixtureJoints_.size(); ++i)
+    energy_.constraintWork += jointWork(fixtureJoints_[i], fixtureFeedback_[i]);
+  std::fill(contactForce_.begin(), contactForce_.end(), 0.0);
+  for (size_t i = 0; i < contactJoints_.size(); ++i)
+    energy_.constraintWork += jointWork(contactJoints_[i], contactFeedback_[i]);
+  // Normal force per friction pair, from the feedback on body a.
+  size_t k = 0;
+  ContactPoint points[4];
+  (void)points;
+  for (size_t i = 0; i < model_.frictionContacts.size() && k < contactJoints_.size(); ++i) {
+    dBodyID a = sys_->odeBody(model_.frictionContacts[i].a.body);
+    while (k < contactJoints_.size() && dJointGetBody(contactJoints_[k], 0) == a) {
+      const dReal* f = contactFeedback_[k].f1;
+      contactForce_[i] += Vec3(f[0], f[1], f[2]).norm();
+      ++k;
+    }
+  }
+  energy_.dissipated += dissPower * h;
+  energy_.inputWork += inputPower * h;
+  energy_.kinetic = sys_->kineticEnergy();
+  energy_.gravity = sys_->gravityPotential();
+  double dissipatedTotal = energy_.dissipated + dissState;
+  double balance = energy_.kinetic + energy_.gravity + energy_.stored + dissipatedTotal -
+                   energy_.inputWork - energy_.constraintWork - energy_.initial;
+  energyScale_ = std::max(energyScale_, energy_.kinetic + energy_.stored + std::abs(energy_.inputWork) +
+                                            std::abs(energy_.constraintWork) + 1.0);
+  scratch_.assign({dissipatedTotal, balance});
+  if (!std::isfinite(balance)) throw DivergenceError(time_, "energy became NaN");
+  if (balance > model_.energyTolerance * energyScale_)
+    throw DivergenceError(time_, "energy grew by " + std::to_string(balance) +
+                                     " J without a source (energy scale " +
+                                     std::to_string(energyScale_) + " J); try a smaller time step");
+}
+
+void Simulation::sampleChannels() {
+  double* out = recorder_.values();
+  size_t c = 0;
+  for (size_t i = 0; i < model_.elements.size(); ++i, ++c)
+    model_.elements[i]->sampleChannels(history_.data() + historyOffset_[i], out + channelOffset_[c]);
+  for (size_t i = 0; i < model_.probes.size(); ++i, ++c)
+    model_.probes[i]->sample(*sys_, fixtureFeedback_, out + channelOffset_[c]);
+  int next = recorder_.size() - 4 - static_cast<int>(contactForce_.size());
+  for (double f : contactForce_) out[next++] = f;
+  double dissipated = scratch_.empty() ? 0.0 : scratch_[0];
+  out[next++] = energy_.kinetic;
+  out[next++] = energy_.stored;
+  out[next++] = dissipated;
+  out[next++] = scratch_.empty() ? 0.0 : scratch_[1];
+}
+
+void Simulation::run(const std::function<void(double)>& progress) {
+  const double h = model_.timeStep;
+  long total = std::lround(model_.endTime / h);
+  long every = std::max(1L, std::lround(model_.outputInterval / h));
+  recorder_.writeRow(time_);
+  for (long s = steps_; s < total; ++s) {
+    step();
+    if (steps_ % every == 0 || steps_ == total) recorder_.writeRow(time_);
+    if (progress && steps_ % 1000 == 0) progress(time_);
+  }
+}
+
+std::vector<ElementEvent> Simulation::events() const {
+  std::vector<ElementEvent> out;
+  for (size_t i = 0; i < model_.elements.size(); ++i)
+    model_.elements[i]->listEvents(history_.data() + historyOffset_[i], out);
+  return out;
+}
+
+}  // namespace legsim

@@ -1,0 +1,77 @@
+#pragma once
+// One run of a Model. The Simulation owns the state: the ODE world (rigid bodies), the elements'
+// history array, the contact joints of the current step and the energy accumulators. One step is a
+// fixed series of stages: contacts -> forces -> rigid integration -> bookkeeping -> outputs.
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "core/Model.h"
+
+namespace legsim {
+
+// Energy terms of the balance  E_kin + E_grav + stored + dissipated - W_input - W_constraint = E_0.
+struct EnergyBalance {
+  double kinetic = 0.0, gravity = 0.0, stored = 0.0, dissipated = 0.0;
+  double inputWork = 0.0;       // by applied loads
+  double constraintWork = 0.0;  // by ODE joints and contacts (rig fixtures, ground, glue)
+  double initial = 0.0;         // E_kin + E_grav + stored at t = 0
+  double total() const { return kinetic + gravity + stored + dissipated - inputWork - constraintWork; }
+  double error() const { return total() - initial; }
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const Model& model);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  const Model& model() const { return model_; }
+  RigidSystem& system() { return *sys_; }
+  const RigidSystem& system() const { return *sys_; }
+  double time() const { return time_; }
+  long steps() const { return steps_; }
+  const EnergyBalance& energy() const { return energy_; }
+  const std::vector<double>& history() const { return history_; }
+  ChannelRecorder& recorder() { return recorder_; }
+
+  // Advances one fixed step. Throws DivergenceError on NaN or energy growth.
+  void step();
+  // Runs to the model's end time, writing channels at the output interval when the recorder is open.
+  // progress(t) is called about every 0.1 s of simulated time... (or never when empty).
+  void run(const std::function<void(double)>& progress = {});
+
+  std::vector<ElementEvent> events() const;
+  // Energy scale of the run, for relative balance errors: largest kinetic energy seen plus the
+  // magnitudes of the work terms, J.
+  double energyScale() const { return energyScale_; }
+  const std::vector<dJointFeedback>& fixtureFeedback() const { return fixtureFeedback_; }
+
+ private:
+  void createFixtures();
+  void createContactJoints();
+  void sampleChannels();
+  void accountEnergy(const std::vector<Vec3>& v0, const std::vector<Vec3>& w0, double storedDiss,
+                     double dissPower, double inputPower);
+
+  const Model& model_;
+  std::unique_ptr<RigidSystem> sys_;
+  std::vector<double> history_;      // all elements' history, concatenated
+  std::vector<int> historyOffset_;   // per element
+  std::vector<dJointID> fixtureJoints_;
+  std::vector<dJointFeedback> fixtureFeedback_;
+  dJointGroupID contactGroup_;
+  std::vector<dJointID> contactJoints_;
+  std::vector<dJointFeedback> contactFeedback_;
+  std::vector<double> contactForce_;  // total normal force per friction pair in the last step, N
+  ChannelRecorder recorder_;
+  std::vector<int> channelOffset_;    // per element, then per probe
+  std::vector<double> scratch_;
+  EnergyBalance energy_;
+  double energyScale_ = 0.0;
+  double time_ = 0.0;
+  long steps_ = 0;
+};
+
+}  // namespace legsim

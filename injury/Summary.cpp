@@ -1,0 +1,120 @@
+#include "injury/Summary.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <map>
+#include <sstream>
+
+namespace legsim {
+namespace {
+
+struct Peak {
+  double value, time;
+};
+
+Peak largestMagnitude(const ChannelPeak& p) {
+  return std::abs(p.maxValue) >= std::abs(p.minValue) ? Peak{p.maxValue, p.maxTime}
+                                                      : Peak{p.minValue, p.minTime};
+}
+
+bool endsWith(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+}  // namespace
+
+void writeSummary(const Simulation& sim, const RunStatus& status, const std::string& path) {
+  using nlohmann::json;
+  const Model& m = sim.model();
+  Simulation& s = const_cast<Simulation&>(sim);
+  const ChannelRecorder& rec = s.recorder();
+  json j;
+  j["schema"] = "legsim.summary/1";
+  j["scenario"] = {{"name", m.name}, {"description", m.description}};
+  j["status"] = {{"completed", status.completed}, {"message", status.message},
+                 {"simulated_time_s", sim.time()}, {"steps", sim.steps()},
+                 {"wall_time_s", status.wallSeconds}};
+  json headlines = json::array();
+  for (const auto& h : m.headlines) {
+    int c = rec.find(h.channel);
+    if (c < 0) continue;
+    Peak p = largestMagnitude(rec.peak(c));
+    headlines.push_back({{"label", h.label}, {"channel", h.channel}, {"unit", rec.spec(c).unit},
+                         {"peak", p.value}, {"time_s", p.time}});
+  }
+  j["headline"] = headlines;
+  json peaks = json::object();
+  for (int c = 0; c < rec.size(); ++c) {
+    const auto& spec = rec.spec(c);
+    const auto& p = rec.peak(c);
+    peaks[spec.name] = {{"unit", spec.unit}, {"max", p.maxValue}, {"max_time_s", p.maxTime},
+                        {"min", p.minValue}, {"min_time_s", p.minTime}};
+  }
+  j["peaks"] = peaks;
+  json failures = json::array();
+  for (const auto& e : sim.events())
+    failures.push_back({{"element", e.element}, {"event", e.what}, {"time_s", e.time}});
+  j["ligament_failures"] = failures;
+  const EnergyBalance& e = sim.energy();
+  j["energy_J"] = {{"kinetic", e.kinetic}, {"gravity", e.gravity}, {"stored", e.stored},
+                   {"dissipated_viscous", e.dissipated}, {"input_work", e.inputWork},
+                   {"constraint_work", e.constraintWork}, {"initial", e.initial},
+                   {"balance_error", rec.currentValues().back()}, {"scale", sim.energyScale()}};
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  out << j.dump(2) << "\n";
+}
+
+std::string summaryTable(const Simulation& sim, const RunStatus& status) {
+  const Model& m = sim.model();
+  const ChannelRecorder& rec = const_cast<Simulation&>(sim).recorder();
+  std::ostringstream os;
+  char line[256];
+  os << "scenario " << m.name << (status.completed ? "" : "  (STOPPED EARLY: " + status.message + ")")
+     << "\n";
+  for (const auto& h : m.headlines) {
+    int c = rec.find(h.channel);
+    if (c < 0) continue;
+    Peak p = largestMagnitude(rec.peak(c));
+    const std::string& unit = rec.spec(c).unit;
+    double shown = p.value;
+    std::string u = unit;
+    if (unit == "rad") shown *= 180.0 / 3.14159265358979323846, u = "deg";
+    if (unit == "m") shown *= 1e3, u = "mm";
+    std::snprintf(line, sizeof line, "  %-44s %10.1f %-4s at %6.1f ms\n", h.label.c_str(), shown,
+                  u.c_str(), p.time * 1e3);
+    os << line;
+  }
+  for (int c = 0; c < rec.size(); ++c) {
+    const auto& name = rec.spec(c).name;
+    if (!endsWith(name, ".force") || name.find("knee.") != std::string::npos) continue;
+    bool ligament = false;
+    for (const char* l : {".ACL.", ".PCL.", ".MCL.", ".LCL."})
+      if (name.find(l) != std::string::npos) ligament = true;
+    if (!ligament) continue;
+    std::snprintf(line, sizeof line, "  %-44s %10.1f N    at %6.1f ms\n", ("peak " + name).c_str(),
+                  rec.peak(c).maxValue, rec.peak(c).maxTime * 1e3);
+    os << line;
+  }
+  auto events = sim.events();
+  if (events.empty()) os << "  no ligament fibre failed\n";
+  std::map<std::string, std::pair<int, double>> first;
+  for (const auto& e : events) {
+    auto& f = first[e.element];
+    if (f.first == 0 || e.time < f.second) f.second = e.time;
+    ++f.first;
+  }
+  for (const auto& [element, f] : first) {
+    std::snprintf(line, sizeof line, "  %-44s %4d fibre(s), first at %6.1f ms\n",
+                  (element + " failed").c_str(), f.first, f.second * 1e3);
+    os << line;
+  }
+  std::snprintf(line, sizeof line, "  energy balance error %.3g J of %.3g J; %ld steps in %.2f s wall\n",
+                rec.currentValues().back(), sim.energyScale(), sim.steps(), status.wallSeconds);
+  os << line;
+  return os.str();
+}
+
+}  // namespace legsim

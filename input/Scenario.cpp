@@ -1,0 +1,341 @@
+#include "input/Scenario.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "core/Error.h"
+#include "input/Embedded.h"
+#include "input/TomlReader.h"
+#include "rigid/ContactLaw.h"
+#include "rigid/LowerLimb.h"
+#include "rigid/PaddedContact.h"
+
+namespace legsim {
+namespace {
+
+// Applies "a.b.c=value" by parsing "c = value" as TOML and inserting it at a.b (creating tables).
+void applyOverride(toml::table& root, const std::string& text) {
+  auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set " + text + ": expected key=value, e.g. impactor.speed=\"40 km/h\"");
+  std::string key = text.substr(0, eq), value = text.substr(eq + 1);
+  while (!key.empty() && key.back() == ' ') key.pop_back();
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    // A bare word is taken as a string, so --set model.legs=both works without quotes.
+    toml::table t;
+    t.insert("v", value);
+    parsed = t;
+  }
+  toml::table* t = &root;
+  std::stringstream ss(key);
+  std::vector<std::string> parts;
+  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    std::string part = parts[i];
+    size_t bracket = part.find('[');
+    if (bracket != std::string::npos) {  // array of tables element, e.g. impactors[0]
+      int index = std::stoi(part.substr(bracket + 1));
+      auto* arr = t->get_as<toml::array>(part.substr(0, bracket));
+      if (!arr || index < 0 || index >= static_cast<int>(arr->size()) || !(*arr)[index].is_table())
+        throw InputError("--set " + text + ": no table " + part);
+      t = (*arr)[index].as_table();
+      continue;
+    }
+    if (!t->contains(part)) t->insert(part, toml::table{});
+    t = t->get_as<toml::table>(part);
+    if (!t) throw InputError("--set " + text + ": " + part + " is not a table");
+  }
+  t->insert_or_assign(parts.back(), *parsed.get("v"));
+}
+
+Mat3 orientation(const TomlReader& r, const std::string& key) {
+  Vec3 zxy = r.vector(key, dim::angle, Vec3::Zero());
+  return rotationZXY(zxy);
+}
+
+LegPosture readLeg(const TomlReader& p) {
+  LegPosture q;
+  q.hipFlexion = p.quantity("hip_flexion", dim::angle, 0.0);
+  q.hipAdduction = p.quantity("hip_adduction", dim::angle, 0.0);
+  q.hipRotation = p.quantity("hip_rotation", dim::angle, 0.0);
+  q.kneeFlexion = p.quantity("knee_flexion", dim::angle, 0.0);
+  q.ankleDorsiflexion = p.quantity("ankle_dorsiflexion", dim::angle, 0.0);
+  q.ankleInversion = p.quantity("ankle_inversion", dim::angle, 0.0);
+  q.ankleRotation = p.quantity("ankle_rotation", dim::angle, 0.0);
+  return q;
+}
+
+ContactLaw readPadLaw(const TomlReader& f) {
+  ContactLaw law;
+  law.kind = ContactLaw::Kind::Table;
+  law.deflection = f.list("deflection", dim::length);
+  law.force = f.list("force", dim::force);
+  law.unloadStiffness = f.quantity("unload_stiffness", dim::stiffness, 0.0);
+  law.damping = f.quantity("damping", dim::damping, 0.0);
+  if (std::string err = law.validate(); !err.empty()) f.fail("force", err);
+  return law;
+}
+
+int bodyIndex(const Model& m, const TomlReader& r, const std::string& key) {
+  std::string name = r.string(key);
+  int b = m.findBody(name);
+  if (b == -2) {
+    std::string all;
+    for (const auto& body : m.bodies) all += (all.empty() ? "" : ", ") + body.name;
+    r.fail(key, "unknown body \"" + name + "\"; the model has: " + all);
+  }
+  return b;
+}
+
+// Shifts the whole model so that the lowest sole point touches the plane y = height.
+void standOnGround(Model& m, const LowerLimbShapes& shapes, double height) {
+  if (shapes.soles.empty()) return;
+  double lowest = 1e9;
+  for (const auto& s : shapes.soles) {
+    const BodySpec& b = m.bodies[s.body];
+    lowest = std::min(lowest, (b.p_WB + b.R_WB * s.p_BS).y() - s.boundingRadius);
+  }
+  for (auto& b : m.bodies) b.p_WB.y() += height - lowest;
+}
+
+// Moves a free body back against its direction of travel until it clears every flesh shape, then
+// by the gap: the impactor starts just off the skin, aimed at the given point.
+void placeClearOf(Model& m, int body, const CollisionShape& shape, const LowerLimbShapes& legs,
+                  const Vec3& aim, const Vec3& dir, double gap) {
+  RigidSystem sys(Vec3::Zero());
+  for (const auto& b : m.bodies) sys.addBody(b.name, b.inertia, b.p_WB, b.R_WB);
+  Vec3 p = aim;
+  auto touching = [&] {
+    sys.setPose(body, p, m.bodies[body].R_WB);
+    ContactPoint c;
+    for (const auto& f : legs.flesh)
+      if (collideShapes(sys, shape, f, &c, 1) > 0) return true;
+    return false;
+  };
+  for (int i = 0; i < 2000 && touching(); ++i) p -= dir * 0.5e-3;
+  m.bodies[body].p_WB = p - dir * gap;
+}
+
+void readSimulation(const TomlReader& s, Model& m) {
+  m.name = s.string("name");
+  m.description = s.string("description", "");
+  m.endTime = s.quantity("end_time", dim::time);
+  m.timeStep = s.quantity("time_step", dim::time);
+  m.outputInterval = s.quantity("output_interval", dim::time, 10 * m.timeStep);
+  m.gravity = s.vector("gravity", dim::acceleration, Vec3(0, -9.81, 0));
+  m.energyTolerance = s.number("energy_tolerance", 0.25);
+  if (m.endTime <= 0) s.fail("end_time", "must be positive");
+  if (m.timeStep <= 0 || m.timeStep > m.endTime) s.fail("time_step", "must be positive and below end_time");
+  if (m.outputInterval < m.timeStep) s.fail("output_interval", "must be at least the time step");
+}
+
+LowerLimbOptions readModel(const TomlReader& r, const TomlReader& posture) {
+  LowerLimbOptions o;
+  o.bodyMass = r.quantity("body_mass", dim::mass, 77.0);
+  o.stature = r.quantity("stature", dim::length, 1.75);
+  if (o.bodyMass <= 0) r.fail("body_mass", "must be positive");
+  if (o.stature < 1.0 || o.stature > 2.2) r.fail("stature", "expected between 1.0 m and 2.2 m");
+  std::string legs = r.choice("legs", {"both", "right", "left"}, "both");
+  o.right = legs != "left";
+  o.left = legs != "right";
+  o.pelvis = r.boolean("pelvis", true);
+  o.upperBody = r.boolean("upper_body", o.pelvis);
+  if (o.upperBody && !o.pelvis) r.fail("upper_body", "needs pelvis = true");
+  o.fleshScale = r.number("flesh_scale", 1.0);
+  if (auto ligs = r.optionalTable("ligaments")) {
+    auto known = kneeLigamentNames();
+    for (const auto& name : ligs->keys()) {
+      if (std::find(known.begin(), known.end(), name) == known.end())
+        ligs->fail(name, "unknown ligament; known: ACL, PCL, MCL, LCL, PFL, capsule, PT, mPFL, lPFL");
+      TomlReader l = ligs->table(name);
+      LigamentOverride ov;
+      ov.stiffnessScale = l.number("stiffness_scale", 1.0);
+      ov.failureStrain = l.number("failure_strain", -1.0);
+      if (ov.stiffnessScale <= 0) l.fail("stiffness_scale", "must be positive");
+      o.ligaments[name] = ov;
+    }
+  }
+  o.p_WPelvis = posture.vector("pelvis_position", dim::length, Vec3(0, 1.0, 0));
+  o.R_WPelvis = orientation(posture, "pelvis_orientation");
+  if (auto p = posture.optionalTable("right")) o.rightPosture = readLeg(*p);
+  if (auto p = posture.optionalTable("left")) o.leftPosture = readLeg(*p);
+  return o;
+}
+
+void readFixtures(const TomlReader& root, Model& m) {
+  for (const auto& f : root.arrayOfTables("fixtures")) {
+    FixtureSpec s;
+    std::string kind = f.choice("kind", {"clamp", "pin", "slider", "hinge"}, "clamp");
+    s.kind = kind == "clamp" ? FixtureSpec::Kind::Clamp
+             : kind == "pin" ? FixtureSpec::Kind::Pin
+             : kind == "slider" ? FixtureSpec::Kind::Slider
+                                : FixtureSpec::Kind::Hinge;
+    s.body = bodyIndex(m, f, "body");
+    s.name = f.string("name", kind + ":" + m.bodies[s.body].name);
+    const BodySpec& b = m.bodies[s.body];
+    s.p_W = b.p_WB + b.R_WB * f.vector("point", dim::length, Vec3::Zero());
+    Vec3 axis = f.vector("axis", dim::none, Vec3::UnitY());
+    if (axis.norm() < 1e-9) f.fail("axis", "must not be zero");
+    s.axis_W = b.R_WB * axis.normalized();
+    m.fixtures.push_back(s);
+  }
+  for (const auto& l : root.arrayOfTables("loads")) {
+    AppliedLoadSpec s;
+    s.body = bodyIndex(m, l, "body");
+    s.name = l.string("name", "load:" + m.bodies[s.body].name);
+    s.p_B = l.vector("point", dim::length, Vec3::Zero());
+    s.force = l.vector("force", dim::force);
+    s.followsBody = l.choice("frame", {"world", "body"}, "world") == "body";
+    m.elements.push_back(std::make_unique<AppliedLoad>(s));
+  }
+}
+
+void readSurfaces(const TomlReader& root, Model& m, LowerLimbShapes& shapes) {
+  auto addSurface = [&](const TomlReader& t, const std::string& name, const Vec3& n, double offset) {
+    double mu = t.number("friction");
+    if (mu < 0) t.fail("friction", "must be >= 0");
+    double k = t.quantity("stiffness", dim::stiffness, 2e5);
+    double c = t.quantity("damping", dim::damping, 2e3);
+    if (k <= 0) t.fail("stiffness", "must be positive");
+    CollisionShape plane = makeHalfSpace(name, kGround, -n, -offset);
+    for (const auto& sole : shapes.soles)
+      m.frictionContacts.push_back({sole.name + "-" + name, sole, plane, mu, k, c});
+  };
+  if (auto g = root.optionalTable("ground")) {
+    double height = g->quantity("height", dim::length, 0.0);
+    if (g->boolean("stand_on", true)) standOnGround(m, shapes, height);
+    addSurface(*g, "ground", Vec3::UnitY(), height);
+  }
+  for (const auto& p : root.arrayOfTables("plates")) {
+    std::string name = p.string("name");
+    Vec3 n = p.vector("normal", dim::none);
+    if (n.norm() < 1e-9) p.fail("normal", "must not be zero");
+    n.normalize();
+    double offset;
+    if (p.boolean("touch_soles", false)) {
+      offset = -1e9;  // the plate's surface passes through the sole point farthest along -n
+      for (const auto& s : shapes.soles) {
+        const BodySpec& b = m.bodies[s.body];
+        offset = std::max(offset, -n.dot(b.p_WB + b.R_WB * s.p_BS) + s.boundingRadius);
+      }
+      offset = -offset;
+    } else {
+      offset = n.dot(p.vector("point", dim::length));
+    }
+    addSurface(p, name, n, offset);
+  }
+}
+
+void readImpactors(const TomlReader& root, Model& m, const LowerLimbShapes& shapes) {
+  for (const auto& t : root.arrayOfTables("impactors")) {
+    std::string name = t.string("name", "impactor");
+    double mass = t.quantity("mass", dim::mass);
+    if (mass <= 0) t.fail("mass", "must be positive, e.g. \"6.25 kg\"");
+    std::string shape = t.choice("shape", {"cylinder", "box", "sphere"}, "cylinder");
+    Vec3 dir = t.vector("direction", dim::none);
+    if (dir.norm() < 1e-9) t.fail("direction", "must not be zero");
+    dir.normalize();
+    double speed = t.quantity("speed", dim::velocity);
+    BodySpec b;
+    b.name = name;
+    b.inertia.mass = mass;
+    CollisionShape s;
+    int index = static_cast<int>(m.bodies.size());
+    if (shape == "cylinder") {
+      double r = t.quantity("radius", dim::length), len = t.quantity("length", dim::length);
+      Vec3 axis = t.vector("axis", dim::none).normalized();
+      Mat3 R = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), axis).toRotationMatrix();
+      s = makeCylinder(name + ".face", index, Vec3::Zero(), R, r, len);
+      Vec3 I(mass * (3 * r * r + len * len) / 12, mass * (3 * r * r + len * len) / 12, mass * r * r / 2);
+      b.inertia.I_Com = R * Mat3(I.asDiagonal()) * R.transpose();
+    } else if (shape == "box") {
+      Vec3 size = t.vector("size", dim::length);
+      s = makeBox(name + ".face", index, Vec3::Zero(), Mat3::Identity(), size);
+      Vec3 sq = size.cwiseProduct(size);
+      b.inertia.I_Com = (mass / 12 * Vec3(sq.y() + sq.z(), sq.x() + sq.z(), sq.x() + sq.y())).asDiagonal();
+    } else {
+      double r = t.quantity("radius", dim::length);
+      s = makeSphere(name + ".face", index, Vec3::Zero(), r);
+      b.inertia.I_Com = Mat3::Identity() * (0.4 * mass * r * r);
+    }
+    b.v_WCom = speed * dir;
+    b.kinematic = t.boolean("prescribed", false);
+    int aimBody = bodyIndex(m, t, "aim_body");
+    const BodySpec& ab = m.bodies[aimBody];
+    Vec3 aim = ab.p_WB + ab.R_WB * t.vector("aim_point", dim::length, Vec3::Zero());
+    double gap = t.quantity("gap", dim::length, 1e-3);
+    ContactLaw law = readPadLaw(t.table("pad"));
+    m.bodies.push_back(b);
+    placeClearOf(m, index, s, shapes, aim, dir, gap);
+    m.elements.push_back(std::make_unique<PaddedContact>(name, s, shapes.flesh, law));
+    m.headlines.push_back({name + ".force", "peak " + name + " force"});
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<Model> loadScenario(const std::string& text, const std::string& file,
+                                    const std::vector<std::string>& overrides) {
+  toml::table root;
+  try {
+    root = toml::parse(text, file);
+  } catch (const toml::parse_error& e) {
+    throw InputError(file + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+  }
+  for (const auto& o : overrides) applyOverride(root, o);
+  TomlReader r(root, file);
+  auto m = std::make_unique<Model>();
+  readSimulation(r.table("simulation"), *m);
+  TomlReader posture = r.has("posture") ? r.table("posture") : TomlReader(toml::table{}, file, "posture");
+  static const toml::table empty;
+  TomlReader modelTable = r.has("model") ? r.table("model") : TomlReader(empty, file, "model");
+  LowerLimbOptions o = readModel(modelTable, posture);
+  LowerLimbShapes shapes = buildLowerLimb(o, *m);
+  readSurfaces(r, *m, shapes);
+  readFixtures(r, *m);
+  readImpactors(r, *m, shapes);
+  r.finish();
+  for (const char* side : {"right", "left"}) {
+    std::string k = std::string(side) + ".knee";
+    if ((std::string(side) == "right" ? o.right : o.left)) {
+      m->headlines.push_back({k + ".bending_angle", std::string(side) + " knee bending angle (valgus +)"});
+      m->headlines.push_back({k + ".shear_displacement", std::string(side) + " knee shear displacement (medial +)"});
+    }
+  }
+  return m;
+}
+
+std::unique_ptr<Model> loadScenarioFile(const std::string& pathOrName, const std::vector<std::string>& overrides) {
+  std::ifstream in(pathOrName);
+  if (in) {
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return loadScenario(ss.str(), pathOrName, overrides);
+  }
+  for (const auto& s : builtinScenarios())
+    if (s.name == pathOrName) return loadScenario(embeddedFile(s.path), s.path, overrides);
+  throw InputError(pathOrName + ": no such file, and no built-in scenario of that name (see `legsim list`)");
+}
+
+std::vector<ScenarioInfo> builtinScenarios() {
+  std::vector<ScenarioInfo> out;
+  for (const auto& f : embeddedFiles()) {
+    std::string path = f.path;
+    if (path.rfind("scenarios/", 0) != 0) continue;
+    std::string name = path.substr(10, path.size() - 10 - 5);
+    std::istringstream in(f.text);
+    std::string line, summary;
+    while (std::getline(in, line))
+      if (line.rfind("# ", 0) == 0) {
+        summary = line.substr(2);
+        break;
+      }
+    out.push_back({name, summary, path});
+  }
+  return out;
+}
+
+}  // namespace legsim

@@ -1,0 +1,111 @@
+#include "rigid/Ligament.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "core/Error.h"
+
+namespace legsim {
+
+double blankevoortForce(double e, double k, double et) {
+  if (e <= 0.0) return 0.0;
+  if (e <= et) return k * e * e / (2.0 * et);
+  return k * (e - 0.5 * et);
+}
+
+double blankevoortEnergy(double e, double k, double et, double l0) {
+  // Integral of F dl = l0 * integral of F de.
+  if (e <= 0.0) return 0.0;
+  if (e <= et) return l0 * k * e * e * e / (6.0 * et);
+  double toe = k * et * et / 6.0;
+  return l0 * (toe + k * (0.5 * (e * e - et * et) - 0.5 * et * (e - et)));
+}
+
+Ligament::Ligament(std::string name, std::vector<LigamentFibreParams> fibres, int failureRampSteps)
+    : ForceElement(std::move(name)), fibres_(std::move(fibres)), rampSteps_(failureRampSteps) {
+  LEGSIM_ASSERT(!fibres_.empty(), "ligament " + this->name() + " has no fibres");
+  LEGSIM_ASSERT(rampSteps_ >= 1, "failure ramp needs at least one step");
+}
+
+int Ligament::historySize() const { return kPerFibre * static_cast<int>(fibres_.size()) + 3; }
+
+void Ligament::initHistory(const RigidSystem& sys, double* h) const {
+  for (size_t i = 0; i < fibres_.size(); ++i) {
+    double* f = h + kPerFibre * i;
+    const auto& p = fibres_[i];
+    f[0] = 0.0;
+    f[1] = -1.0;
+    f[2] = (p.path.length(sys) - p.slackLength) / p.slackLength;
+    f[3] = 0.0;
+    f[4] = 0.0;
+  }
+  std::fill(h + kPerFibre * fibres_.size(), h + historySize(), 0.0);
+}
+
+EnergyReport Ligament::apply(RigidSystem& sys, double* h, const StepContext& ctx) const {
+  EnergyReport r;
+  double total = 0.0, maxStrain = -1e9;
+  int failed = 0;
+  for (size_t i = 0; i < fibres_.size(); ++i) {
+    const auto& p = fibres_[i];
+    double* f = h + kPerFibre * i;
+    double l = 0.0, ldot = 0.0;
+    p.path.lengthAndSpeed(sys, l, ldot);
+    double e = (l - p.slackLength) / p.slackLength;
+    double edot = ldot / p.slackLength;
+    double elastic = blankevoortForce(e, p.stiffness, p.transitionStrain);
+    double energy = blankevoortEnergy(e, p.stiffness, p.transitionStrain, p.slackLength);
+
+    // Failure onset, then a linear ramp of the damage over rampSteps_ steps.
+    if (f[1] < 0.0 && (e > p.failureStrain || elastic > p.failureForce)) f[1] = ctx.t;
+    double damage = f[0];
+    if (f[1] >= 0.0 && damage < 1.0) {
+      double next = std::min(1.0, damage + 1.0 / rampSteps_);
+      f[4] += (next - damage) * energy;  // the elastic energy released by the damage is lost
+      damage = f[0] = next;
+    }
+    double intact = 1.0 - damage;
+    double damper = (e > 0.0 && edot > 0.0) ? p.damping * edot : 0.0;
+    double tension = intact * (elastic + damper);
+    p.path.applyTension(sys, tension);
+
+    r.stored += intact * energy;
+    r.dissipatedState += f[4];
+    r.dissipationPower += intact * damper * ldot;
+    f[2] = e;
+    f[3] = tension;
+    total += tension;
+    maxStrain = std::max(maxStrain, e);
+    if (damage >= 1.0) ++failed;
+  }
+  double* lig = h + kPerFibre * fibres_.size();
+  lig[0] = total;
+  lig[1] = maxStrain;
+  lig[2] = failed;
+  return r;
+}
+
+void Ligament::listChannels(std::vector<ChannelSpec>& out) const {
+  out.push_back({name() + ".force", "N"});
+  out.push_back({name() + ".max_strain", "1"});
+  out.push_back({name() + ".failed_fibres", "1"});
+}
+
+void Ligament::sampleChannels(const double* h, double* out) const {
+  const double* lig = h + kPerFibre * fibres_.size();
+  out[0] = lig[0];
+  out[1] = lig[1];
+  out[2] = lig[2];
+}
+
+void Ligament::listEvents(const double* h, std::vector<ElementEvent>& out) const {
+  for (size_t i = 0; i < fibres_.size(); ++i) {
+    const double* f = h + kPerFibre * i;
+    if (f[1] < 0.0) continue;
+    char what[160];
+    std::snprintf(what, sizeof what, "fibre %s failed", fibres_[i].name.c_str());
+    out.push_back({name(), what, f[1]});
+  }
+}
+
+}  // namespace legsim

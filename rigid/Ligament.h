@@ -1,0 +1,57 @@
+#pragma once
+// A ligament as a bundle set of tension-only nonlinear fibres (Blankevoort & Huiskes 1991 law, as in
+// OpenSim's Blankevoort1991Ligament and the Lenhart 2015 knee), with damping and progressive failure.
+//
+// Per fibre, strain e = (l - l0)/l0 and
+//   F_el = 0                       for e <= 0
+//        = k e^2 / (2 e_t)         for 0 < e <= e_t     (toe region)
+//        = k (e - e_t/2)           for e > e_t          (linear region)
+//   F_d  = c * de/dt               only while stretched and lengthening (Blankevoort 1991)
+// k is the linear stiffness in N per unit strain, e_t the transition strain.
+// Failure: when e exceeds the failure strain or F_el the failure force, the fibre's stiffness ramps
+// to zero over `failure_ramp_steps` time steps (Soni 2007: 100 steps, the nodes keeping their mass).
+// The elastic energy lost by the ramp counts as dissipated.
+#include <string>
+#include <vector>
+
+#include "core/FibrePath.h"
+#include "core/ForceElement.h"
+
+namespace legsim {
+
+struct LigamentFibreParams {
+  std::string name;                  // e.g. "ACLam3"
+  FibrePath path;                    // attachments (and wrap via points)
+  double stiffness = 0.0;            // k, N per unit strain
+  double slackLength = 0.0;          // l0, m
+  double transitionStrain = 0.06;    // e_t (Blankevoort 1991 default)
+  double damping = 0.003;            // c, N*s per unit strain (OpenSim Blankevoort1991Ligament default)
+  double failureStrain = 1e9;        // strain at failure onset (none by default)
+  double failureForce = 1e12;        // elastic force at failure onset, N (none by default)
+};
+
+// F_el(e) for one fibre and its strain energy density integral (N*strain) used for energy checks.
+double blankevoortForce(double strain, double k, double transitionStrain);
+double blankevoortEnergy(double strain, double k, double transitionStrain, double slackLength);
+
+class Ligament final : public ForceElement {
+ public:
+  Ligament(std::string name, std::vector<LigamentFibreParams> fibres, int failureRampSteps);
+  const std::vector<LigamentFibreParams>& fibres() const { return fibres_; }
+
+  int historySize() const override;
+  void initHistory(const RigidSystem& sys, double* history) const override;
+  EnergyReport apply(RigidSystem& sys, double* history, const StepContext& ctx) const override;
+  void listChannels(std::vector<ChannelSpec>& out) const override;
+  void sampleChannels(const double* history, double* out) const override;
+  void listEvents(const double* history, std::vector<ElementEvent>& out) const override;
+
+ private:
+  // History layout per fibre: [damage 0..1, failure time (-1 intact), last strain, last force,
+  // damage-dissipated energy]; then per ligament: [total force, max strain, failed count].
+  static constexpr int kPerFibre = 5;
+  std::vector<LigamentFibreParams> fibres_;
+  int rampSteps_;
+};
+
+}  // namespace legsim

@@ -1,0 +1,410 @@
+#include "rigid/LowerLimb.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/Error.h"
+#include "injury/KneeMeasures.h"
+#include "input/Embedded.h"
+#include "rigid/ArticularBushing.h"
+#include "rigid/JointCapsule.h"
+#include "rigid/Ligament.h"
+#include "rigid/PaddedContact.h"
+#include "rigid/SegmentInertia.h"
+
+namespace legsim {
+namespace {
+
+// --- Geometry of the Lenhart et al. 2015 model (right side, unscaled, m), from lenhart2015.osim. ---
+const Vec3 kHipInPelvis(-0.0673, -0.0832, 0.0924);         // hip_r joint, parent frame translation
+const Vec3 kKneeInFemur(-0.00555, -0.37418, -0.00117);     // femur_femur_distal_r weld offset
+const Vec3 kAnkleInTibia(-0.01008 + 0.006, -0.40331, 0.0);  // ankle_r in tibia_r, moved to tibia_proximal
+const Vec3 kPatellaInKnee(0.053, 0.005, 0.004);            // pf_r default pf_tx, pf_ty, pf_tz
+
+// Patellar tracking against knee flexion (0..120 deg in 10 deg knots): translation in the femur's
+// axes and rotation about z, from the Rajagopal 2016 patellofemoral coupling (parameters.md §1.3).
+// Used as changes from the extended pose.
+constexpr double kPfX[] = {0.0524, 0.0488, 0.0437, 0.0371, 0.0296, 0.0216, 0.0136,
+                           0.0057, -0.0019, -0.0088, -0.0148, -0.0196, -0.0227};
+constexpr double kPfY[] = {-0.0108, -0.019, -0.0263, -0.0322, -0.0367, -0.0395, -0.0408,
+                           -0.0404, -0.0384, -0.0349, -0.0301, -0.0245, -0.0187};
+constexpr double kPfRot[] = {0.00114, -0.00629, -0.10558, -0.25368, -0.41424, -0.57905, -0.74724,
+                             -0.91799, -1.09044, -1.26379, -1.43763, -1.61186, -1.78634};
+
+double interpolateKnots(const double* y, double flexion) {
+  double u = std::clamp(flexion / (10.0 * kDeg), 0.0, 12.0);
+  int i = std::min(static_cast<int>(u), 11);
+  return y[i] + (u - i) * (y[i + 1] - y[i]);
+}
+
+// Foot landmarks relative to the ankle centre (gait2392: calcn origin = heel; MTP joint), m.
+const Vec3 kHeel(-0.0488, -0.0420, 0.0079);
+const Vec3 kToeTip(0.190, -0.044, 0.009);  // MTP joint (0.1300, -0.0440, 0.0090) + 60 mm of toes
+
+// Patella mass, Rajagopal 2016 (0.0862 kg in a 75.34 kg model), scaled with body mass.
+constexpr double kPatellaMassFraction = 0.0862 / 75.34;
+
+// Default failure strains of the knee ligaments (relative to the slack length), docs/model.md:
+// ACL: Woo 1991, 2160 N ultimate load at 242 N/mm -> 8.9 mm over the 31 mm ACL (Harner 1999);
+// PCL: taken equal to the ACL (Kennedy 1976: PCL at least as strong as the ACL);
+// MCL: Wilson 2012, 799 N at 63 N/mm -> 12.7 mm over the 87.5 mm MCL;
+// LCL: Wilson 2012, 392 N at a stiffness like the MCL's -> 6.2 mm over the 61.3 mm LCL (LaPrade 2003).
+double defaultFailureStrain(const std::string& ligament) {
+  if (ligament == "ACL" || ligament == "PCL") return 8.9 / 31.0;
+  if (ligament == "MCL") return 12.7 / 87.5;
+  if (ligament == "LCL") return 6.2 / 61.3;
+  return 1e9;  // capsule, PFL, patellar tendon, patellofemoral ligaments: no failure modelled
+}
+
+// Cartilage contact: elastic foundation of a sphere of radius R on a layer of thickness h and
+// modulus E gives F = pi E R / h * d^2 (Blankevoort 1991 elastic-foundation cartilage).
+// E = 10 MPa and h = 4 mm (both cartilage layers) are representative values.
+ContactLaw cartilageLaw(double radius) {
+  ContactLaw law;
+  law.kind = ContactLaw::Kind::Power;
+  law.exponent = 2.0;
+  law.stiffness = kPi * 10e6 * radius / 4e-3;
+  law.damping = 300.0;  // N*s/m, about 10 % of critical for a 3 kg segment on the knee contact
+  return law;
+}
+
+struct Side {
+  std::string prefix;  // "right." or "left."
+  double z;            // +1 right, -1 left: mirrors z coordinates
+  LegPosture posture;
+};
+
+Vec3 mirror(const Vec3& p, double z) { return Vec3(p.x(), p.y(), z * p.z()); }
+
+BodyInertia pieceInertia(const PieceMass& piece, const Vec3& p_top, const Vec3& p_bottom,
+                         double length) {
+  BodyInertia in;
+  in.mass = piece.mass;
+  in.p_BCom = p_top + (p_bottom - p_top) * (piece.com / length);
+  in.I_Com = piece.inertia.asDiagonal();
+  return in;
+}
+
+class LegBuilder {
+ public:
+  LegBuilder(const LowerLimbOptions& o, Model& m, int pelvis, LowerLimbShapes& shapes)
+      : o_(o), m_(m), pelvis_(pelvis), shapes_(shapes) {
+    thigh_ = scaleSegment(deleva::kThigh, o.bodyMass, o.stature);
+    shank_ = scaleSegment(deleva::kShank, o.bodyMass, o.stature);
+    foot_ = scaleSegment(deleva::kFoot, o.bodyMass, o.stature);
+    sFemur_ = thigh_.length / kKneeInFemur.norm();
+    sTibia_ = shank_.length / kAnkleInTibia.norm();
+    sKnee_ = 0.5 * (sFemur_ + sTibia_);
+    sFoot_ = foot_.length / (kToeTip - kHeel).norm();
+  }
+
+  void build(const Side& side) {
+    s_ = side;
+    placeFrames();
+    addFemur();
+    addTibia();
+    addPatella();
+    addFoot();
+    addKneeLigaments();
+    addKneeContacts();
+    addHipAndAnkle();
+    addShapes();
+    addProbes();
+  }
+
+ private:
+  int addBody(const std::string& name, const BodyInertia& in, const Vec3& p_WB, const Mat3& R_WB) {
+    m_.bodies.push_back({s_.prefix + name, in, p_WB, R_WB});
+    return static_cast<int>(m_.bodies.size()) - 1;
+  }
+
+  void placeFrames() {
+    const LegPosture& q = s_.posture;
+    double z = s_.z;
+    hip_P_ = mirror(kHipInPelvis * sKnee_, z);
+    knee_F_ = mirror(kKneeInFemur * sFemur_, z);
+    ankle_T_ = mirror(kAnkleInTibia * sTibia_, z);
+    // Mirrored legs turn the other way for adduction, rotation, inversion (OpenSim convention).
+    R_WF_ = o_.R_WPelvis * rotationZXY(Vec3(q.hipFlexion, -z * q.hipAdduction, -z * q.hipRotation));
+    p_WF_ = o_.p_WPelvis + o_.R_WPelvis * hip_P_;
+    R_WT_ = R_WF_ * rotationZXY(Vec3(-q.kneeFlexion, 0, 0));
+    p_WT_ = p_WF_ + R_WF_ * knee_F_;
+    R_WFoot_ = R_WT_ * rotationZXY(Vec3(q.ankleDorsiflexion, -z * q.ankleInversion, -z * q.ankleRotation));
+    p_WFoot_ = p_WT_ + R_WT_ * ankle_T_;
+  }
+
+  void addFemur() {
+    double patella = kPatellaMassFraction * o_.bodyMass;
+    SegmentMass thigh = thigh_;
+    thigh.inertia *= (thigh.mass - patella) / thigh.mass;
+    thigh.mass -= patella;  // de Leva's thigh includes the patella, which is its own body here
+    auto pieces = splitSegment(thigh, {o_.boneCuts[0], o_.boneCuts[1]});
+    const char* names[] = {"femur_prox", "femur_shaft", "femur_dist"};
+    for (int i = 0; i < 3; ++i)
+      femur_[i] = addBody(names[i], pieceInertia(pieces[i], Vec3::Zero(), knee_F_, thigh.length), p_WF_, R_WF_);
+    glue("femur.upper", femur_[0], femur_[1], knee_F_ * o_.boneCuts[0]);
+    glue("femur.lower", femur_[1], femur_[2], knee_F_ * o_.boneCuts[1]);
+  }
+
+  void addTibia() {
+    auto pieces = splitSegment(shank_, {o_.boneCuts[0], o_.boneCuts[1]});
+    const char* names[] = {"tibia_prox", "tibia_shaft", "tibia_dist"};
+    for (int i = 0; i < 3; ++i)
+      tibia_[i] = addBody(names[i], pieceInertia(pieces[i], Vec3::Zero(), ankle_T_, shank_.length), p_WT_, R_WT_);
+    glue("tibia.upper", tibia_[0], tibia_[1], ankle_T_ * o_.boneCuts[0]);
+    glue("tibia.lower", tibia_[1], tibia_[2], ankle_T_ * o_.boneCuts[1]);
+  }
+
+  // Glues two pieces at a section; records a load cell there.
+  void glue(const std::string& section, int proximal, int distal, const Vec3& p_BS) {
+    FixtureSpec f;
+    f.name = s_.prefix + section;
+    f.kind = FixtureSpec::Kind::Glue;
+    f.body = proximal;
+    f.other = distal;
+    m_.fixtures.push_back(f);
+    loadCells_.push_back({f.name, static_cast<int>(m_.fixtures.size()) - 1, distal, p_BS});
+  }
+
+  void addPatella() {
+    double flex = s_.posture.kneeFlexion;
+    Vec3 shift(interpolateKnots(kPfX, flex) - kPfX[0], interpolateKnots(kPfY, flex) - kPfY[0], 0.0);
+    double rot = interpolateKnots(kPfRot, flex) - kPfRot[0];
+    patellaInKnee_ = mirror(kPatellaInKnee * sKnee_, s_.z) + shift * sKnee_;
+    BodyInertia in;
+    in.mass = kPatellaMassFraction * o_.bodyMass;
+    double inertiaScale = in.mass / 0.0862 * sKnee_ * sKnee_;  // Rajagopal 2016 patella inertia
+    in.I_Com = Vec3(2.87e-6, 1.311e-5, 1.311e-5).asDiagonal();
+    in.I_Com *= inertiaScale;
+    Mat3 R = R_WF_ * Eigen::AngleAxisd(rot, Vec3::UnitZ()).toRotationMatrix();
+    patella_ = addBody("patella", in, p_WF_ + R_WF_ * (knee_F_ + patellaInKnee_), R);
+  }
+
+  void addFoot() {
+    Vec3 heel = mirror(kHeel * sFoot_, s_.z), toe = mirror(kToeTip * sFoot_, s_.z);
+    BodyInertia in;
+    in.mass = foot_.mass;
+    in.p_BCom = heel + deleva::kFoot.comFraction * (toe - heel);
+    // de Leva's foot long axis runs heel to toe (x here): remap (transverse, long, sagittal).
+    in.I_Com = Vec3(foot_.inertia.y(), foot_.inertia.x(), foot_.inertia.z()).asDiagonal();
+    foot_body_ = addBody("foot", in, p_WFoot_, R_WFoot_);
+  }
+
+  // Maps a Lenhart knee point to (body, point in that body's frame).
+  PathPoint kneePoint(const std::string& body, const Vec3& p) const {
+    Vec3 q = mirror(p * sKnee_, s_.z);
+    if (body == "femur") return {femur_[2], knee_F_ + q};
+    if (body == "tibia") return {tibia_[0], q};
+    if (body == "patella") return {patella_, q};
+    throw InputError("data/knee/lenhart2015_bundles.csv: unknown body '" + body + "'");
+  }
+
+  void addKneeLigaments() {
+    std::istringstream in(embeddedFile("data/knee/lenhart2015_bundles.csv"));
+    std::map<std::string, std::vector<LigamentFibreParams>> groups;
+    std::vector<std::string> order;
+    std::string line;
+    bool header = true;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      if (header) {
+        header = false;
+        continue;
+      }
+      std::vector<std::string> c;
+      std::stringstream ss(line);
+      for (std::string cell; std::getline(ss, cell, ',');) c.push_back(cell);
+      LEGSIM_ASSERT(c.size() == 12, "data/knee/lenhart2015_bundles.csv: bad row " + line);
+      const std::string& lig = c[0];
+      LigamentOverride ov;
+      if (auto it = o_.ligaments.find(lig); it != o_.ligaments.end()) ov = it->second;
+      LigamentFibreParams f;
+      f.name = c[1];
+      f.stiffness = std::stod(c[2]) * ov.stiffnessScale;
+      f.slackLength = std::stod(c[3]) * sKnee_;
+      f.failureStrain = ov.failureStrain > 0 ? ov.failureStrain : defaultFailureStrain(lig);
+      f.path = FibrePath({kneePoint(c[4], Vec3(std::stod(c[5]), std::stod(c[6]), std::stod(c[7]))),
+                          kneePoint(c[8], Vec3(std::stod(c[9]), std::stod(c[10]), std::stod(c[11])))});
+      if (!groups.count(lig)) order.push_back(lig);
+      groups[lig].push_back(std::move(f));
+    }
+    for (const auto& lig : order)
+      m_.elements.push_back(
+          std::make_unique<Ligament>(s_.prefix + lig, std::move(groups[lig]), o_.failureRampSteps));
+  }
+
+  void addKneeContacts() {
+    // Condyles and plateau, placed from the ligament attachments of the Lenhart knee: the ACL's
+    // tibial footprint lies 21 mm below the knee centre, which we take as the plateau surface; the
+    // condyle centres sit 22 mm either side of the midline (between the collateral attachments at
+    // 36-40 mm). Representative radii: condyle 25 mm, patella facet 15 mm.
+    double s = sKnee_, R = 0.025 * s, plateau = -0.021 * s;
+    CollisionShape plateauBox = makeBox(s_.prefix + "tibial_plateau", tibia_[0], Vec3(0, plateau - 0.01 * s, 0),
+                                        Mat3::Identity(), Vec3(0.06, 0.02, 0.09) * s);
+    for (double side : {-1.0, 1.0}) {
+      std::string which = side * s_.z > 0 ? "lateral" : "medial";
+      CollisionShape condyle = makeSphere(s_.prefix + which + "_condyle", femur_[2],
+                                          knee_F_ + Vec3(0, plateau + R, side * 0.022 * s), R);
+      m_.elements.push_back(std::make_unique<PaddedContact>(s_.prefix + "knee." + which + "_condyle",
+                                                            condyle, std::vector{plateauBox}, cartilageLaw(R)));
+    }
+    double r = 0.015 * s;
+    Vec3 facet = Vec3(-0.005 * s, 0, 0);
+    double trochlea = patellaInKnee_.x() - 0.005 * s - r;  // anterior femoral surface under the patella
+    CollisionShape patella = makeSphere(s_.prefix + "patellar_facet", patella_, facet, r);
+    CollisionShape groove = makeBox(s_.prefix + "trochlea", femur_[2],
+                                    knee_F_ + Vec3(trochlea - 0.02, patellaInKnee_.y() + 0.01, patellaInKnee_.z()),
+                                    Mat3::Identity(), Vec3(0.04, 0.06, 0.05) * s);
+    m_.elements.push_back(std::make_unique<PaddedContact>(s_.prefix + "knee.patellofemoral", groove,
+                                                          std::vector{patella}, cartilageLaw(r)));
+  }
+
+  void addHipAndAnkle() {
+    // Articular bushings: 2 MN/m keeps the joint centres within 1 mm under 2 kN (about 2.6 body
+    // weights); 200 N*s/m damps the 1-2 kHz joint mode at ~10 % of critical. Representative values.
+    constexpr double kJointK = 2e6, kJointC = 200.0;
+    double z = s_.z;
+    auto mirrorRange = [z](CapsuleAxis a) {
+      if (z < 0) std::tie(a.lower, a.upper) = std::make_pair(-a.upper, -a.lower);
+      return a;
+    };
+    if (pelvis_ != -2) {
+      m_.elements.push_back(std::make_unique<ArticularBushing>(
+          s_.prefix + "hip.articulation", BushingParams{pelvis_, femur_[0], hip_P_, Vec3::Zero(), kJointK, kJointC}));
+      // Hip ranges: Rajagopal 2016 coordinate ranges. Limit stiffness, transition and damping: the
+      // OpenSim ToyLanding model's CoordinateLimitForce (20 N*m/deg, 10 deg, 0.25 N*m*s/deg).
+      CapsuleAxis flex{-30 * kDeg, 120 * kDeg, 20 / kDeg, 10 * kDeg, 0.25 / kDeg, 0.0};
+      CapsuleAxis add{-50 * kDeg, 30 * kDeg, 20 / kDeg, 10 * kDeg, 0.25 / kDeg, 0.0};
+      CapsuleAxis rot{-40 * kDeg, 40 * kDeg, 20 / kDeg, 10 * kDeg, 0.25 / kDeg, 0.0};
+      m_.elements.push_back(std::make_unique<JointCapsule>(s_.prefix + "hip.capsule", pelvis_, Mat3::Identity(),
+                                                           femur_[0], Mat3::Identity(),
+                                                           std::array{flex, mirrorRange(add), mirrorRange(rot)}));
+    }
+    // Knee flexion stop (thigh-calf contact): ToyLanding knee lower limit, 120 deg, 10 N*m/deg, 10 deg,
+    // 0.25 N*m*s/deg. Varus/valgus, rotation and hyperextension are left to the ligaments.
+    CapsuleAxis kneeFlex{-120 * kDeg, 30 * kDeg, 10 / kDeg, 10 * kDeg, 0.25 / kDeg, 0.0};
+    CapsuleAxis free{-kPi, kPi, 0.0, 2 * kDeg, 0.0, 0.0};
+    m_.elements.push_back(std::make_unique<JointCapsule>(s_.prefix + "knee.flexion_stop", femur_[2], Mat3::Identity(),
+                                                         tibia_[0], Mat3::Identity(), std::array{kneeFlex, free, free}));
+    m_.elements.push_back(std::make_unique<ArticularBushing>(
+        s_.prefix + "ankle.articulation", BushingParams{tibia_[2], foot_body_, ankle_T_, Vec3::Zero(), kJointK, kJointC}));
+    // Ankle: SoccerKick model limits (dorsiflexion 38 deg, plantarflexion 45 deg, 100 N*m/deg, 2 deg,
+    // 0.05 N*m*s/deg); inversion/eversion within the Rajagopal subtalar range (+-20 deg) and axial
+    // rotation +-10 deg (representative), with the same stiffness.
+    CapsuleAxis dorsi{-45 * kDeg, 38 * kDeg, 100 / kDeg, 2 * kDeg, 0.05 / kDeg, 0.0};
+    CapsuleAxis inv{-20 * kDeg, 20 * kDeg, 100 / kDeg, 2 * kDeg, 0.05 / kDeg, 0.0};
+    CapsuleAxis arot{-10 * kDeg, 10 * kDeg, 100 / kDeg, 2 * kDeg, 0.05 / kDeg, 0.0};
+    m_.elements.push_back(std::make_unique<JointCapsule>(s_.prefix + "ankle.capsule", tibia_[2], Mat3::Identity(),
+                                                         foot_body_, Mat3::Identity(),
+                                                         std::array{dorsi, mirrorRange(inv), mirrorRange(arot)}));
+  }
+
+  void addShapes() {
+    // Skin surfaces: radius = circumference / (2 pi) with representative 50th-percentile male
+    // circumferences: thigh 0.50 m, knee 0.38 m, below the knee 0.36 m, calf 0.37 m, ankle 0.23 m.
+    auto r = [&](double circumference) { return o_.fleshScale * circumference / (2 * kPi); };
+    const double L = shank_.length, F = thigh_.length;
+    auto alongF = [&](double f) { return knee_F_ * f; };
+    auto alongT = [&](double f) { return ankle_T_ * f; };
+    shapes_.flesh.push_back(makeCapsule(s_.prefix + "thigh", femur_[1], alongF(0.25), alongF(0.75), r(0.50)));
+    shapes_.flesh.push_back(makeSphere(s_.prefix + "knee", femur_[2], knee_F_ + Vec3(0.01, 0.0, 0) * (F / 0.42), r(0.38)));
+    shapes_.flesh.push_back(makeCapsule(s_.prefix + "upper_leg", tibia_[0], alongT(0.08), alongT(0.18), r(0.36)));
+    shapes_.flesh.push_back(makeCapsule(s_.prefix + "calf", tibia_[1], alongT(0.22), alongT(0.78), r(0.37)));
+    shapes_.flesh.push_back(makeCapsule(s_.prefix + "ankle", tibia_[2], alongT(0.82), alongT(0.97), r(0.23)));
+    (void)L;
+    // Soles: heel and the first and fifth metatarsal heads, 20 mm spheres whose lowest points lie at
+    // the ankle height of 0.039 x stature below the ankle centre (Winter 2009, Fig. 4.1).
+    double rs = 0.02, y = -(0.039 * o_.stature - rs);
+    Vec3 heel = mirror(kHeel * sFoot_, s_.z);
+    shapes_.soles.push_back(makeSphere(s_.prefix + "heel", foot_body_, Vec3(heel.x() + rs, y, heel.z()), rs));
+    shapes_.soles.push_back(makeSphere(s_.prefix + "mt1", foot_body_, mirror(Vec3(0.13 * sFoot_, y, -0.025), s_.z), rs));
+    shapes_.soles.push_back(makeSphere(s_.prefix + "mt5", foot_body_, mirror(Vec3(0.11 * sFoot_, y, 0.035), s_.z), rs));
+  }
+
+  void addProbes() {
+    RigidSystemView view(m_);
+    KneeFrames k{s_.prefix + "knee", femur_[2], knee_F_, Mat3::Identity(), tibia_[0], s_.z};
+    m_.probes.push_back(std::make_unique<KneeProbe>(k, view.initialKnee(k)));
+    for (const auto& c : loadCells_)
+      m_.probes.push_back(std::make_unique<LoadCellProbe>(c.name, c.fixture, c.body, c.p_BS));
+  }
+
+  // Evaluates the knee kinematics of the initial pose (to zero the knee channels).
+  struct RigidSystemView {
+    explicit RigidSystemView(const Model& m) : m_(m) {}
+    KneeKinematics initialKnee(const KneeFrames& k) const {
+      RigidSystem sys(Vec3::Zero());
+      for (const auto& b : m_.bodies) sys.addBody(b.name, b.inertia, b.p_WB, b.R_WB);
+      return measureKnee(sys, k);
+    }
+    const Model& m_;
+  };
+
+  struct LoadCellSpec {
+    std::string name;
+    int fixture, body;
+    Vec3 p_BS;
+  };
+
+  const LowerLimbOptions& o_;
+  Model& m_;
+  int pelvis_;
+  LowerLimbShapes& shapes_;
+  SegmentMass thigh_, shank_, foot_;
+  double sFemur_, sTibia_, sKnee_, sFoot_;
+  Side s_;
+  Vec3 hip_P_, knee_F_, ankle_T_, patellaInKnee_;
+  Mat3 R_WF_, R_WT_, R_WFoot_;
+  Vec3 p_WF_, p_WT_, p_WFoot_;
+  int femur_[3]{}, tibia_[3]{}, patella_ = 0, foot_body_ = 0;
+  std::vector<LoadCellSpec> loadCells_;
+};
+
+}  // namespace
+
+std::vector<std::string> kneeLigamentNames() {
+  return {"ACL", "PCL", "MCL", "LCL", "PFL", "capsule", "PT", "mPFL", "lPFL"};
+}
+
+LowerLimbShapes buildLowerLimb(const LowerLimbOptions& o, Model& m) {
+  LowerLimbShapes shapes;
+  int pelvis = -2;
+  if (o.pelvis) {
+    SegmentMass pm = scaleSegment(deleva::kPelvis, o.bodyMass, o.stature);
+    double s = o.stature / 1.75;
+    BodyInertia in;
+    in.mass = pm.mass;
+    in.p_BCom = Vec3(-0.0707, 0, 0) * s;  // Rajagopal 2016 pelvis CoM
+    // de Leva radii: sagittal about z, transverse about x, longitudinal about y.
+    in.I_Com = Vec3(pm.inertia.x(), pm.inertia.y(), pm.inertia.z()).asDiagonal();
+    m.bodies.push_back({"pelvis", in, o.p_WPelvis, o.R_WPelvis});
+    pelvis = static_cast<int>(m.bodies.size()) - 1;
+    if (o.upperBody) {
+      // Everything above the pelvis: body mass less legs and pelvis (de Leva fractions). CoM and
+      // inertia: Rajagopal 2016 torso (CoM 0.32 m above the lumbar joint), inertia scaled by mass.
+      double legs = 2 * (deleva::kThigh.massFraction + deleva::kShank.massFraction + deleva::kFoot.massFraction);
+      BodyInertia ub;
+      ub.mass = o.bodyMass * (1.0 - legs - deleva::kPelvis.massFraction);
+      ub.p_BCom = Vec3(-0.1007 - 0.03, 0.0815 + 0.32, 0) * s;
+      ub.I_Com = Vec3(1.474, 0.7555, 1.431).asDiagonal();
+      ub.I_Com *= ub.mass / 34.2 * s * s;  // Rajagopal torso, head and arms total 34.2 kg
+      m.bodies.push_back({"upper_body", ub, o.p_WPelvis, o.R_WPelvis});
+      FixtureSpec lumbar;
+      lumbar.name = "lumbar";
+      lumbar.kind = FixtureSpec::Kind::Glue;
+      lumbar.body = pelvis;
+      lumbar.other = static_cast<int>(m.bodies.size()) - 1;
+      m.fixtures.push_back(lumbar);
+    }
+  }
+  LegBuilder leg(o, m, pelvis, shapes);
+  if (o.right) leg.build({"right.", +1.0, o.rightPosture});
+  if (o.left) leg.build({"left.", -1.0, o.leftPosture});
+  std::vector<std::pair<std::string, int>> tracked;
+  for (size_t b = 0; b < m.bodies.size(); ++b) tracked.push_back({m.bodies[b].name, static_cast<int>(b)});
+  m.probes.push_back(std::make_unique<BodyPositionProbe>(tracked));
+  return shapes;
+}
+
+}  // namespace legsim

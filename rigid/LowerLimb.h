@@ -1,0 +1,53 @@
+#pragma once
+// Builds the rigid lower-limb model of a 50th-percentile male into a Model: pelvis, upper-body mass,
+// and per leg femur (3 pieces), patella, tibia/fibula (3 pieces), foot; knees held by ligament
+// bundles and condylar contact, hips and ankles by articular bushings and capsules.
+// Sources are given where each number is set (LowerLimb.cpp) and summarised in docs/model.md.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/Model.h"
+#include "rigid/CollisionShape.h"
+
+namespace legsim {
+
+// Joint angles of one leg, rad. Hip: flexion (+ thigh forward), adduction (+ toward the midline),
+// internal rotation (+). Knee: flexion (+ shank backward). Ankle: dorsiflexion (+ toes up),
+// inversion (+ sole toward the midline), internal rotation (+ toes toward the midline).
+struct LegPosture {
+  double hipFlexion = 0, hipAdduction = 0, hipRotation = 0;
+  double kneeFlexion = 0;
+  double ankleDorsiflexion = 0, ankleInversion = 0, ankleRotation = 0;
+};
+
+struct LigamentOverride {
+  double stiffnessScale = 1.0;  // multiplies every bundle's stiffness
+  double failureStrain = -1.0;  // replaces the default failure strain when > 0
+};
+
+struct LowerLimbOptions {
+  double bodyMass = 77.0;  // kg
+  double stature = 1.75;   // m
+  bool right = true, left = true, pelvis = true, upperBody = true;
+  Vec3 p_WPelvis = Vec3::Zero();       // pelvis frame origin (also when the pelvis body is absent)
+  Mat3 R_WPelvis = Mat3::Identity();
+  LegPosture rightPosture, leftPosture;
+  std::array<double, 2> boneCuts{0.2, 0.8};  // long-bone piece boundaries, fractions of length
+  std::map<std::string, LigamentOverride> ligaments;  // by ligament name: ACL, PCL, MCL, LCL, ...
+  int failureRampSteps = 100;  // Soni 2007: failed elements ramp to zero stiffness over 100 steps
+  double fleshScale = 1.0;     // scales the soft-tissue surface radii
+};
+
+// Collision surfaces the scenario can put in contact with external bodies.
+struct LowerLimbShapes {
+  std::vector<CollisionShape> flesh;  // skin surfaces of the segments (impactor contact)
+  std::vector<CollisionShape> soles;  // heel and forefoot spheres (ground, plates, pedals)
+};
+
+// Names of the ligaments in data/knee (for validation of scenario keys).
+std::vector<std::string> kneeLigamentNames();
+
+LowerLimbShapes buildLowerLimb(const LowerLimbOptions& options, Model& model);
+
+}  // namespace legsim

@@ -1,0 +1,54 @@
+#include "rigid/PaddedContact.h"
+
+#include <algorithm>
+
+namespace legsim {
+
+PaddedContact::PaddedContact(std::string name, CollisionShape a, std::vector<CollisionShape> b,
+                             ContactLaw law)
+    : ForceElement(std::move(name)), a_(std::move(a)), b_(std::move(b)), law_(std::move(law)) {}
+
+EnergyReport PaddedContact::apply(RigidSystem& sys, double* h, const StepContext&) const {
+  EnergyReport total;
+  double sumForce = 0.0, maxDepth = 0.0;
+  for (size_t i = 0; i < b_.size(); ++i) {
+    const CollisionShape& b = b_[i];
+    double* hp = h + 3 * i;
+    ContactPoint c;
+    double depth = 0.0, rate = 0.0;
+    if (collideShapes(sys, a_, b, &c, 1) > 0) {
+      depth = c.depth;
+      // Velocities of each body's material point at the contact point.
+      Vec3 pa = sys.R_WB(a_.body).transpose() * (c.p_W - sys.p_WB(a_.body));
+      Vec3 pb = sys.R_WB(b.body).transpose() * (c.p_W - sys.p_WB(b.body));
+      rate = (sys.pointVelocity(a_.body, pa) - sys.pointVelocity(b.body, pb)).dot(c.n_W);
+    }
+    ContactResponse r = evaluateContact(law_, depth, rate, hp[0]);
+    if (r.force > 0.0) {
+      sys.addForceAtPoint(b.body, r.force * c.n_W, c.p_W);  // pushes b away from a
+      sys.addForceAtPoint(a_.body, -r.force * c.n_W, c.p_W);
+    }
+    hp[1] = r.force;
+    hp[2] = depth;
+    sumForce += r.force;
+    maxDepth = std::max(maxDepth, depth);
+    total.stored += r.stored;
+    total.dissipatedState += r.dissipatedState;
+    total.dissipationPower += r.dissipationPower;
+  }
+  h[3 * b_.size()] = sumForce;
+  h[3 * b_.size() + 1] = maxDepth;
+  return total;
+}
+
+void PaddedContact::listChannels(std::vector<ChannelSpec>& out) const {
+  out.push_back({name() + ".force", "N"});
+  out.push_back({name() + ".deflection", "m"});
+}
+
+void PaddedContact::sampleChannels(const double* h, double* out) const {
+  out[0] = h[3 * b_.size()];
+  out[1] = h[3 * b_.size() + 1];
+}
+
+}  // namespace legsim
