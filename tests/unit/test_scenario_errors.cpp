@@ -1,0 +1,58 @@
+// Parser errors for malformed input: each names the file, the key and what was expected.
+#include <gtest/gtest.h>
+
+#include "core/Error.h"
+#include "input/Embedded.h"
+#include "input/Scenario.h"
+
+using namespace legsim;
+
+namespace {
+std::string base() { return embeddedFile("scenarios/pedestrian_below_knee_passive.toml"); }
+
+std::string errorOf(const std::string& text, const std::vector<std::string>& sets = {}) {
+  try {
+    loadScenario(text, "test.toml", sets);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(ScenarioErrors, ShippedDefaultLoads) { EXPECT_EQ(errorOf(base()), ""); }
+
+TEST(ScenarioErrors, MissingKey) {
+  std::string text = base();
+  text.replace(text.find("end_time"), 8, "#nd_time");
+  std::string e = errorOf(text);
+  EXPECT_NE(e.find("test.toml"), std::string::npos) << e;
+  EXPECT_NE(e.find("simulation.end_time"), std::string::npos) << e;
+  EXPECT_NE(e.find("missing key"), std::string::npos) << e;
+}
+
+TEST(ScenarioErrors, WrongUnit) {
+  std::string e = errorOf(base(), {"impactors[0].mass=\"20 m\""});
+  EXPECT_NE(e.find("impactors[0].mass"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected a mass"), std::string::npos) << e;
+}
+
+TEST(ScenarioErrors, NegativeMass) {
+  std::string e = errorOf(base(), {"impactors[0].mass=\"-20 kg\""});
+  EXPECT_NE(e.find("impactors[0].mass: must be positive"), std::string::npos) << e;
+}
+
+TEST(ScenarioErrors, UnknownBody) {
+  std::string e = errorOf(base(), {"loads[0].body=\"right.femur_top\""});
+  EXPECT_NE(e.find("loads[0].body: unknown body \"right.femur_top\""), std::string::npos) << e;
+}
+
+TEST(ScenarioErrors, UnknownKey) {
+  std::string e = errorOf(base(), {"simulation.end_tme=\"1 s\""});
+  EXPECT_NE(e.find("simulation.end_tme: unknown key"), std::string::npos) << e;
+}
+
+TEST(ScenarioErrors, TomlSyntaxNamesLine) {
+  std::string e = errorOf("[simulation\nname = 1\n");
+  EXPECT_NE(e.find("test.toml:1"), std::string::npos) << e;
+}
