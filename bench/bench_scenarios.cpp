@@ -23,7 +23,8 @@ void BM_PedestrianBelowKnee(benchmark::State& s) { runCase(s, "pedestrian_below_
 BENCHMARK(BM_PedestrianBelowKnee)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_ModelBuild(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(legsim::loadScenarioFile("pedestrian_below_knee_passive"));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(legsim::loadScenarioFile("pedestrian_below_knee_passive"));
 }
 BENCHMARK(BM_ModelBuild)->Unit(benchmark::kMillisecond);
 

@@ -1,6 +1,5 @@
 // legsim: the command-line front end. `legsim run [SCENARIO]`, `legsim list`, `legsim --help`.
 #include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -31,11 +30,14 @@ int runScenario(const std::string& scenario, const std::string& outDir,
   auto lastReport = start;
   auto progress = [&](double t) {
     auto now = std::chrono::steady_clock::now();
-    if (quiet || now - start < std::chrono::seconds(3) || now - lastReport < std::chrono::seconds(1)) return;
+    if (quiet || now - start < std::chrono::seconds(3) ||
+        now - lastReport < std::chrono::seconds(1))
+      return;
     lastReport = now;
     double elapsed = std::chrono::duration<double>(now - start).count();
     std::fprintf(stderr, "\r  t = %6.1f ms of %6.1f ms (%3.0f %%), %.0f s left   ", t * 1e3,
-                 model->endTime * 1e3, 100 * t / model->endTime, elapsed * (model->endTime / t - 1));
+                 model->endTime * 1e3, 100 * t / model->endTime,
+                 elapsed * (model->endTime / t - 1));
   };
   try {
     sim.run(progress);
@@ -43,14 +45,16 @@ int runScenario(const std::string& scenario, const std::string& outDir,
     status.completed = false;
     status.message = e.what();
   }
-  status.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  status.wallSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   sim.recorder().close();
   writeSummary(sim, status, outDir + "/summary.json");
   std::string table = summaryTable(sim, status);
   log << table;
   std::cout << table << "outputs in " << outDir << "/ (channels.csv, summary.json, run.log)\n";
   if (!status.completed) {
-    std::cerr << "legsim: " << status.message << "; outputs up to then are kept in " << outDir << "\n";
+    std::cerr << "legsim: " << status.message << "; outputs up to then are kept in " << outDir
+              << "\n";
     return 3;
   }
   return 0;
@@ -64,10 +68,12 @@ int main(int argc, char** argv) {
   std::string scenario, outDir = "out";
   std::vector<std::string> overrides;
   bool quiet = false;
-  auto* run = app.add_subcommand("run", "run a scenario (a TOML file or a built-in name; none: the default)");
+  auto* run = app.add_subcommand(
+      "run", "run a scenario (a TOML file or a built-in name; none: the default)");
   run->add_option("scenario", scenario, "scenario file or built-in scenario name");
   run->add_option("--out", outDir, "output directory (default: out)");
-  run->add_option("--set", overrides, "override a scenario key, e.g. --set impactors[0].speed=\"40 km/h\"");
+  run->add_option("--set", overrides,
+                  "override a scenario key, e.g. --set impactors[0].speed=\"40 km/h\"");
   run->add_flag("--quiet", quiet, "no progress display");
   auto* list = app.add_subcommand("list", "list the built-in scenarios");
   CLI11_PARSE(app, argc, argv);

@@ -1,6 +1,7 @@
 #pragma once
-// Output channels: named time histories with their SI unit. Every step refreshes all channel values;
-// the recorder writes a row to channels.csv at the output interval and keeps peaks at every step.
+// Output channels: named time histories with their SI unit. Every step refreshes all channel
+// values; the recorder writes a row to channels.csv at the output interval and keeps peaks at every
+// step.
 #include <cstdio>
 #include <string>
 #include <vector>

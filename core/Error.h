@@ -1,6 +1,6 @@
 #pragma once
-// Two error families (style.md §4): InputError for bad user input (a message that names the file, the
-// key and what was expected), and LEGSIM_ASSERT for internal invariants (a bug in legsim).
+// Two error families (style.md §4): InputError for bad user input (a message that names the file,
+// the key and what was expected), and LEGSIM_ASSERT for internal invariants (a bug in legsim).
 #include <stdexcept>
 #include <string>
 
@@ -12,7 +12,8 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// A run that left the physically meaningful regime (NaN, energy growth). Carries the time it happened.
+// A run that left the physically meaningful regime (NaN, energy growth). Carries the time it
+// happened.
 class DivergenceError : public std::runtime_error {
  public:
   DivergenceError(double time, const std::string& why)

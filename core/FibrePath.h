@@ -9,8 +9,8 @@
 namespace legsim {
 
 struct PathPoint {
-  int body = kGround;          // body index (kGround for the world)
-  Vec3 p_B = Vec3::Zero();     // point in the body frame, m
+  int body = kGround;       // body index (kGround for the world)
+  Vec3 p_B = Vec3::Zero();  // point in the body frame, m
 };
 
 class FibrePath {

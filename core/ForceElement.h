@@ -1,8 +1,8 @@
 #pragma once
 // The one interface every force element implements (ligament, capsule, articular contact, padded
 // contact, applied load, and later Hill muscles and FE ties). An element is part of the immutable
-// Model; whatever it must remember between steps (damage, maximum deflection, last force for output)
-// lives in its slice of the history array that the Simulation owns (style.md §1-2).
+// Model; whatever it must remember between steps (damage, maximum deflection, last force for
+// output) lives in its slice of the history array that the Simulation owns (style.md §1-2).
 #include <string>
 #include <vector>
 
@@ -19,11 +19,12 @@ struct StepContext {
 // Energy bookkeeping of one element at the current state (J, W). The scenario's energy balance is
 // kinetic + gravity + sum(stored) + sum(dissipated) - input work - constraint work = constant.
 struct EnergyReport {
-  double stored = 0.0;            // recoverable elastic energy now, J
-  double dissipatedState = 0.0;   // energy already lost that is a function of history (hysteresis,
-                                  // damage), J
-  double dissipationPower = 0.0;  // rate of viscous dissipation now (>= 0), W; integrated by Simulation
-  double inputPower = 0.0;        // power delivered by an external agent (preloads), W
+  double stored = 0.0;           // recoverable elastic energy now, J
+  double dissipatedState = 0.0;  // energy already lost that is a function of history (hysteresis,
+                                 // damage), J
+  double dissipationPower =
+      0.0;                  // rate of viscous dissipation now (>= 0), W; integrated by Simulation
+  double inputPower = 0.0;  // power delivered by an external agent (preloads), W
 };
 
 // Something that happened during a run, for summary.json (e.g. a ligament bundle failing).

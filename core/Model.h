@@ -1,43 +1,43 @@
 #pragma once
 // The Model: everything a run needs, built once from a scenario and immutable afterwards, so that a
-// sweep can share it between runs. It holds no state: bodies are described by their initial pose and
-// velocity; elements keep their memory in the Simulation's history array.
+// sweep can share it between runs. It holds no state: bodies are described by their initial pose
+// and velocity; elements keep their memory in the Simulation's history array.
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "core/ForceElement.h"
 #include "core/Probe.h"
-#include "rigid/FrictionContact.h"
 #include "rigid/Fixtures.h"
+#include "rigid/FrictionContact.h"
 
 namespace legsim {
 
 struct BodySpec {
   std::string name;
   BodyInertia inertia;
-  Vec3 p_WB = Vec3::Zero();       // initial frame origin, m
-  Mat3 R_WB = Mat3::Identity();   // initial orientation
-  Vec3 v_WCom = Vec3::Zero();     // initial CoM velocity, m/s
-  Vec3 w_WB = Vec3::Zero();       // initial angular velocity, rad/s
-  bool kinematic = false;         // prescribed: moves at its initial velocity whatever the forces
+  Vec3 p_WB = Vec3::Zero();      // initial frame origin, m
+  Mat3 R_WB = Mat3::Identity();  // initial orientation
+  Vec3 v_WCom = Vec3::Zero();    // initial CoM velocity, m/s
+  Vec3 w_WB = Vec3::Zero();      // initial angular velocity, rad/s
+  bool kinematic = false;        // prescribed: moves at its initial velocity whatever the forces
 };
 
 // Channel names that the summary reports first (the headline injury measures of the scenario).
 struct HeadlineChannel {
-  std::string channel;  // e.g. "impactor.force"
-  std::string label;    // e.g. "peak impactor force"
+  std::string channel;      // e.g. "impactor.force"
+  std::string label;        // e.g. "peak impactor force"
   bool useMinimum = false;  // report the most negative value instead of the largest
 };
 
 struct Model {
-  std::string name;             // scenario name
-  std::string description;      // what it reproduces and the source
+  std::string name;                  // scenario name
+  std::string description;           // what it reproduces and the source
   Vec3 gravity = Vec3(0, -9.81, 0);  // m/s^2
-  double timeStep = 1e-4;       // s, fixed ODE step
-  double endTime = 0.1;         // s
-  double outputInterval = 1e-3; // s
-  double energyTolerance = 0.25;  // balance error / energy scale beyond which a run is stopped
+  double timeStep = 1e-4;            // s, fixed ODE step
+  double endTime = 0.1;              // s
+  double outputInterval = 1e-3;      // s
+  double energyTolerance = 0.25;     // balance error / energy scale beyond which a run is stopped
 
   std::vector<BodySpec> bodies;
   std::vector<std::unique_ptr<ForceElement>> elements;
@@ -48,5 +48,9 @@ struct Model {
 
   int findBody(const std::string& body) const;  // -2 when absent
 };
+
+// A rigid system holding the model's bodies at their initial pose and velocity (no joints, no
+// forces): the Simulation's starting state, and a scratch system for geometric set-up queries.
+std::unique_ptr<RigidSystem> makeInitialSystem(const Model& model);
 
 }  // namespace legsim

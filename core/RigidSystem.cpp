@@ -50,6 +50,7 @@ int RigidSystem::addBody(const std::string& name, const BodyInertia& in, const V
   LEGSIM_ASSERT(dMassCheck(&m), "body " + name + ": inertia is not physically valid");
   dBodySetMass(id, &m);
   dBodySetGyroscopicMode(id, 1);
+  dBodySetData(id, reinterpret_cast<void*>(static_cast<intptr_t>(bodies_.size())));
   bodies_.push_back({name, id, in});
   setPose(bodyCount() - 1, p_WB, R_WB);
   return bodyCount() - 1;
@@ -132,7 +133,8 @@ double RigidSystem::kineticEnergy() const {
     if (dBodyIsKinematic(bodies_[b].id)) continue;  // prescribed bodies: their work is input work
     Vec3 v = comVelocity(b);
     Vec3 w_B = R_WB(b).transpose() * angularVelocity(b);
-    e += 0.5 * bodies_[b].inertia.mass * v.squaredNorm() + 0.5 * w_B.dot(bodies_[b].inertia.I_Com * w_B);
+    e += 0.5 * bodies_[b].inertia.mass * v.squaredNorm() +
+         0.5 * w_B.dot(bodies_[b].inertia.I_Com * w_B);
   }
   return e;
 }

@@ -1,12 +1,14 @@
 #pragma once
-// The rigid core: one ODE world holding every rigid body. ODE's bodies are the rigid state (design.md
-// §2): there is no second copy. Bodies are addressed by index; index kGround is the fixed world.
+// The rigid core: one ODE world holding every rigid body. ODE's bodies are the rigid state
+// (design.md §2): there is no second copy. Bodies are addressed by index; index kGround is the
+// fixed world.
 //
-// ODE wants a body's origin at its centre of mass, while anatomical data give points in a bone frame B
-// (origin at a joint centre). Each body therefore keeps p_BCom, and every query here takes and returns
-// points in the anatomical frame B.
+// ODE wants a body's origin at its centre of mass, while anatomical data give points in a bone
+// frame B (origin at a joint centre). Each body therefore keeps p_BCom, and every query here takes
+// and returns points in the anatomical frame B.
 #include <ode/ode.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -30,10 +32,14 @@ class RigidSystem {
   RigidSystem& operator=(const RigidSystem&) = delete;
 
   // Adds a body whose frame B sits at p_WB with orientation R_WB. Returns its index.
-  int addBody(const std::string& name, const BodyInertia& inertia, const Vec3& p_WB, const Mat3& R_WB);
+  int addBody(const std::string& name, const BodyInertia& inertia, const Vec3& p_WB,
+              const Mat3& R_WB);
   int bodyCount() const { return static_cast<int>(bodies_.size()); }
   const std::string& bodyName(int b) const { return bodies_[b].name; }
   int findBody(const std::string& name) const;  // -2 when absent
+  static int indexOf(dBodyID id) {
+    return static_cast<int>(reinterpret_cast<intptr_t>(dBodyGetData(id)));
+  }
   dBodyID odeBody(int b) const { return b == kGround ? nullptr : bodies_[b].id; }
   dWorldID world() const { return world_; }
   const Vec3& gravity() const { return gravity_; }
@@ -41,12 +47,12 @@ class RigidSystem {
 
   // Kinematics (kGround gives the identity frame at rest).
   Mat3 R_WB(int b) const;
-  Vec3 p_WB(int b) const;                                // body-frame origin in W
-  Vec3 pointWorld(int b, const Vec3& p_BQ) const;        // p_WQ
-  Vec3 pointVelocity(int b, const Vec3& p_BQ) const;     // v_WQ
-  Vec3 comPosition(int b) const;                         // p_WCom
+  Vec3 p_WB(int b) const;                             // body-frame origin in W
+  Vec3 pointWorld(int b, const Vec3& p_BQ) const;     // p_WQ
+  Vec3 pointVelocity(int b, const Vec3& p_BQ) const;  // v_WQ
+  Vec3 comPosition(int b) const;                      // p_WCom
   Vec3 comVelocity(int b) const;
-  Vec3 angularVelocity(int b) const;                     // w_WB, expressed in W
+  Vec3 angularVelocity(int b) const;  // w_WB, expressed in W
 
   // State setters used while placing the model and by prescribed motions.
   void setPose(int b, const Vec3& p_WB, const Mat3& R_WB);

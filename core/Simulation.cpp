@@ -1,5 +1,6 @@
 #include "core/Simulation.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/Error.h"
@@ -12,16 +13,22 @@ int Model::findBody(const std::string& body) const {
   return -2;
 }
 
-Simulation::Simulation(const Model& model)
-    : model_(model), sys_(std::make_unique<RigidSystem>(model.gravity)) {
-  // Hard joints (rig fixtures, glue) are stiff: small CFM, the usual ERP.
+std::unique_ptr<RigidSystem> makeInitialSystem(const Model& model) {
+  auto sys = std::make_unique<RigidSystem>(model.gravity);
+  for (const BodySpec& b : model.bodies) {
+    int i = sys->addBody(b.name, b.inertia, b.p_WB, b.R_WB);
+    sys->setVelocity(i, b.v_WCom, b.w_WB);
+    if (b.kinematic) sys->setKinematic(i, true);
+  }
+  return sys;
+}
+
+Simulation::Simulation(const Model& model) : model_(model), sys_(makeInitialSystem(model)) {
+  // Hard joints (rig fixtures, glue) are stiff: small CFM and ODE's usual ERP of 0.2.
   dWorldSetERP(sys_->world(), 0.2);
   dWorldSetCFM(sys_->world(), 1e-10);
-  for (const BodySpec& b : model_.bodies) {
-    int i = sys_->addBody(b.name, b.inertia, b.p_WB, b.R_WB);
-    sys_->setVelocity(i, b.v_WCom, b.w_WB);
-    if (b.kinematic) sys_->setKinematic(i, true);
-  }
+  v0_.resize(sys_->bodyCount());
+  w0_.resize(sys_->bodyCount());
   int total = 0;
   for (const auto& e : model_.elements) {
     historyOffset_.push_back(total);
@@ -117,6 +124,7 @@ void Simulation::createContactJoints() {
   dJointGroupEmpty(contactGroup_);
   contactJoints_.clear();
   contactFeedback_.clear();
+  contactPair_.clear();
   constexpr int kMax = 4;
   ContactPoint points[kMax];
   // Reserve so feedback addresses stay valid while ODE writes them.
@@ -144,6 +152,7 @@ void Simulation::createContactJoints() {
       contactFeedback_.push_back({});
       dJointSetFeedback(j, &contactFeedback_.back());
       contactJoints_.push_back(j);
+      contactPair_.push_back(static_cast<int>(i));
     }
   }
 }
@@ -160,33 +169,33 @@ void Simulation::step() {
     dissPower += r.dissipationPower;
     inputPower += r.inputPower;
   }
-  int nb = sys_->bodyCount();
-  std::vector<Vec3> v0(nb), w0(nb);
-  for (int b = 0; b < nb; ++b) v0[b] = sys_->comVelocity(b), w0[b] = sys_->angularVelocity(b);
-  energy_.stored = stored;  // stored energy of the state the forces were evaluated at
+  for (int b = 0; b < sys_->bodyCount(); ++b)
+    v0_[b] = sys_->comVelocity(b), w0_[b] = sys_->angularVelocity(b);
+  // Stored energy of the state the forces were evaluated at (start of step): an O(h) lag that the
+  // balance tolerance covers.
+  energy_.stored = stored;
   dWorldStep(sys_->world(), h);
   time_ += h;
   ++steps_;
   if (!sys_->finite()) throw DivergenceError(time_, "a body state became NaN or infinite");
-  accountEnergy(v0, w0, dissState, dissPower, inputPower);
+  accountEnergy(dissState, dissPower, inputPower);
   sampleChannels();
   recorder_.updatePeaks(time_);
 }
 
-void Simulation::accountEnergy(const std::vector<Vec3>& v0, const std::vector<Vec3>& w0,
-                               double dissState, double dissPower, double inputPower) {
+void Simulation::accountEnergy(double dissState, double dissPower, double inputPower) {
   const double h = model_.timeStep;
+  // Work of a joint's constraint wrench on the dynamic bodies over the step, with the velocities
+  // averaged over the step.
   auto jointWork = [&](dJointID j, const dJointFeedback& fb) {
     double p = 0.0;
     for (int side = 0; side < 2; ++side) {
       dBodyID body = dJointGetBody(j, side);
       if (!body || dBodyIsKinematic(body)) continue;
-      int b = -1;
-      for (int k = 0; k < sys_->bodyCount(); ++k)
-        if (sys_->odeBody(k) == body) b = k;
+      int b = RigidSystem::indexOf(body);
       const dReal* f = side == 0 ? fb.f1 : fb.f2;
       const dReal* t = side == 0 ? fb.t1 : fb.t2;
-      Vec3 v = 0.5 * (v0[b] + sys_->comVelocity(b)), w = 0.5 * (w0[b] + sys_->angularVelocity(b));
+      Vec3 v = 0.5 * (v0_[b] + sys_->comVelocity(b)), w = 0.5 * (w0_[b] + sys_->angularVelocity(b));
       p += Vec3(f[0], f[1], f[2]).dot(v) + Vec3(t[0], t[1], t[2]).dot(w);
     }
     return p * h;
@@ -194,30 +203,20 @@ void Simulation::accountEnergy(const std::vector<Vec3>& v0, const std::vector<Ve
   for (size_t i = 0; i < fixtureJoints_.size(); ++i)
     energy_.constraintWork += jointWork(fixtureJoints_[i], fixtureFeedback_[i]);
   std::fill(contactForce_.begin(), contactForce_.end(), 0.0);
-  for (size_t i = 0; i < contactJoints_.size(); ++i)
+  for (size_t i = 0; i < contactJoints_.size(); ++i) {
     energy_.constraintWork += jointWork(contactJoints_[i], contactFeedback_[i]);
-  // Normal force per friction pair, from the feedback on body a.
-  size_t k = 0;
-  ContactPoint points[4];
-  (void)points;
-  for (size_t i = 0; i < model_.frictionContacts.size() && k < contactJoints_.size(); ++i) {
-    dBodyID a = sys_->odeBody(model_.frictionContacts[i].a.body);
-    while (k < contactJoints_.size() && dJointGetBody(contactJoints_[k], 0) == a) {
-      const dReal* f = contactFeedback_[k].f1;
-      contactForce_[i] += Vec3(f[0], f[1], f[2]).norm();
-      ++k;
-    }
+    const dReal* f = contactFeedback_[i].f1;  // on body a: the normal and friction force
+    contactForce_[contactPair_[i]] += Vec3(f[0], f[1], f[2]).norm();
   }
   energy_.dissipated += dissPower * h;
   energy_.inputWork += inputPower * h;
+  energy_.dissipatedState = dissState;
   energy_.kinetic = sys_->kineticEnergy();
   energy_.gravity = sys_->gravityPotential();
-  double dissipatedTotal = energy_.dissipated + dissState;
-  double balance = energy_.kinetic + energy_.gravity + energy_.stored + dissipatedTotal -
-                   energy_.inputWork - energy_.constraintWork - energy_.initial;
-  energyScale_ = std::max(energyScale_, energy_.kinetic + energy_.stored + std::abs(energy_.inputWork) +
-                                            std::abs(energy_.constraintWork) + 1.0);
-  scratch_.assign({dissipatedTotal, balance});
+  double balance = energy_.error();
+  energyScale_ =
+      std::max(energyScale_, energy_.kinetic + energy_.stored + std::abs(energy_.inputWork) +
+                                 std::abs(energy_.constraintWork) + 1.0);
   if (!std::isfinite(balance)) throw DivergenceError(time_, "energy became NaN");
   if (balance > model_.energyTolerance * energyScale_)
     throw DivergenceError(time_, "energy grew by " + std::to_string(balance) +
@@ -229,16 +228,16 @@ void Simulation::sampleChannels() {
   double* out = recorder_.values();
   size_t c = 0;
   for (size_t i = 0; i < model_.elements.size(); ++i, ++c)
-    model_.elements[i]->sampleChannels(history_.data() + historyOffset_[i], out + channelOffset_[c]);
+    model_.elements[i]->sampleChannels(history_.data() + historyOffset_[i],
+                                       out + channelOffset_[c]);
   for (size_t i = 0; i < model_.probes.size(); ++i, ++c)
     model_.probes[i]->sample(*sys_, fixtureFeedback_, out + channelOffset_[c]);
   int next = recorder_.size() - 4 - static_cast<int>(contactForce_.size());
   for (double f : contactForce_) out[next++] = f;
-  double dissipated = scratch_.empty() ? 0.0 : scratch_[0];
   out[next++] = energy_.kinetic;
   out[next++] = energy_.stored;
-  out[next++] = dissipated;
-  out[next++] = scratch_.empty() ? 0.0 : scratch_[1];
+  out[next++] = energy_.dissipated + energy_.dissipatedState;
+  out[next++] = energy_.error();
 }
 
 void Simulation::run(const std::function<void(double)>& progress) {

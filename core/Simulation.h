@@ -12,11 +12,15 @@ namespace legsim {
 
 // Energy terms of the balance  E_kin + E_grav + stored + dissipated - W_input - W_constraint = E_0.
 struct EnergyBalance {
-  double kinetic = 0.0, gravity = 0.0, stored = 0.0, dissipated = 0.0;
-  double inputWork = 0.0;       // by applied loads
-  double constraintWork = 0.0;  // by ODE joints and contacts (rig fixtures, ground, glue)
-  double initial = 0.0;         // E_kin + E_grav + stored at t = 0
-  double total() const { return kinetic + gravity + stored + dissipated - inputWork - constraintWork; }
+  double kinetic = 0.0, gravity = 0.0, stored = 0.0;
+  double dissipated = 0.0;       // viscous, integrated over the steps
+  double dissipatedState = 0.0;  // hysteresis and damage, a function of the elements' history
+  double inputWork = 0.0;        // by applied loads
+  double constraintWork = 0.0;   // by ODE joints and contacts (rig fixtures, ground, glue)
+  double initial = 0.0;          // E_kin + E_grav + stored at t = 0
+  double total() const {
+    return kinetic + gravity + stored + dissipated + dissipatedState - inputWork - constraintWork;
+  }
   double error() const { return total() - initial; }
 };
 
@@ -35,11 +39,12 @@ class Simulation {
   const EnergyBalance& energy() const { return energy_; }
   const std::vector<double>& history() const { return history_; }
   ChannelRecorder& recorder() { return recorder_; }
+  const ChannelRecorder& recorder() const { return recorder_; }
 
   // Advances one fixed step. Throws DivergenceError on NaN or energy growth.
   void step();
-  // Runs to the model's end time, writing channels at the output interval when the recorder is open.
-  // progress(t) is called about every 0.1 s of simulated time... (or never when empty).
+  // Runs to the model's end time, writing channels at the output interval when the recorder is
+  // open. progress(t), when given, is called every 1000 steps.
   void run(const std::function<void(double)>& progress = {});
 
   std::vector<ElementEvent> events() const;
@@ -52,22 +57,22 @@ class Simulation {
   void createFixtures();
   void createContactJoints();
   void sampleChannels();
-  void accountEnergy(const std::vector<Vec3>& v0, const std::vector<Vec3>& w0, double storedDiss,
-                     double dissPower, double inputPower);
+  void accountEnergy(double dissState, double dissPower, double inputPower);
 
   const Model& model_;
   std::unique_ptr<RigidSystem> sys_;
-  std::vector<double> history_;      // all elements' history, concatenated
-  std::vector<int> historyOffset_;   // per element
+  std::vector<double> history_;     // all elements' history, concatenated
+  std::vector<int> historyOffset_;  // per element
   std::vector<dJointID> fixtureJoints_;
   std::vector<dJointFeedback> fixtureFeedback_;
   dJointGroupID contactGroup_;
   std::vector<dJointID> contactJoints_;
   std::vector<dJointFeedback> contactFeedback_;
-  std::vector<double> contactForce_;  // total normal force per friction pair in the last step, N
+  std::vector<int> contactPair_;      // friction pair of each contact joint of this step
+  std::vector<double> contactForce_;  // total contact force per friction pair in the last step, N
+  std::vector<Vec3> v0_, w0_;         // body velocities at the start of the step
   ChannelRecorder recorder_;
-  std::vector<int> channelOffset_;    // per element, then per probe
-  std::vector<double> scratch_;
+  std::vector<int> channelOffset_;  // per element, then per probe
   EnergyBalance energy_;
   double energyScale_ = 0.0;
   double time_ = 0.0;

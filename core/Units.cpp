@@ -12,17 +12,13 @@ namespace {
 
 const std::map<std::string, Unit, std::less<>>& unitTable() {
   static const std::map<std::string, Unit, std::less<>> table = {
-      {"m", {1.0, dim::length}},        {"mm", {1e-3, dim::length}},
-      {"cm", {1e-2, dim::length}},      {"km", {1e3, dim::length}},
-      {"kg", {1.0, dim::mass}},         {"g", {1e-3, dim::mass}},
-      {"s", {1.0, dim::time}},          {"ms", {1e-3, dim::time}},
-      {"us", {1e-6, dim::time}},        {"h", {3600.0, dim::time}},
-      {"N", {1.0, dim::force}},         {"kN", {1e3, dim::force}},
-      {"J", {1.0, dim::energy}},        {"Pa", {1.0, dim::pressure}},
-      {"kPa", {1e3, dim::pressure}},    {"MPa", {1e6, dim::pressure}},
-      {"GPa", {1e9, dim::pressure}},    {"rad", {1.0, dim::angle}},
-      {"deg", {kDeg, dim::angle}},      {"strain", {1.0, dim::none}},
-      {"1", {1.0, dim::none}},
+      {"m", {1.0, dim::length}},     {"mm", {1e-3, dim::length}},   {"cm", {1e-2, dim::length}},
+      {"km", {1e3, dim::length}},    {"kg", {1.0, dim::mass}},      {"g", {1e-3, dim::mass}},
+      {"s", {1.0, dim::time}},       {"ms", {1e-3, dim::time}},     {"us", {1e-6, dim::time}},
+      {"h", {3600.0, dim::time}},    {"N", {1.0, dim::force}},      {"kN", {1e3, dim::force}},
+      {"J", {1.0, dim::energy}},     {"Pa", {1.0, dim::pressure}},  {"kPa", {1e3, dim::pressure}},
+      {"MPa", {1e6, dim::pressure}}, {"GPa", {1e9, dim::pressure}}, {"rad", {1.0, dim::angle}},
+      {"deg", {kDeg, dim::angle}},   {"strain", {1.0, dim::none}},  {"1", {1.0, dim::none}},
   };
   return table;
 }
@@ -75,7 +71,8 @@ Unit parseUnit(std::string_view text) {
   size_t pos = 0;
   while (pos <= text.size()) {
     size_t next = text.find_first_of("*/", pos);
-    std::string_view token = trim(text.substr(pos, next == std::string_view::npos ? text.npos : next - pos));
+    std::string_view token =
+        trim(text.substr(pos, next == std::string_view::npos ? text.npos : next - pos));
     int power = 1;
     if (auto caret = token.find('^'); caret != std::string_view::npos) {
       std::string_view p = token.substr(caret + 1);
@@ -102,7 +99,8 @@ double parseQuantity(std::string_view text, const Dimension& expected) {
   double value = 0.0;
   auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
   if (ec != std::errc())
-    throw std::invalid_argument("expected " + expected.describe() + " written as \"<number> <unit>\"");
+    throw std::invalid_argument("expected " + expected.describe() +
+                                " written as \"<number> <unit>\"");
   std::string_view unitText = trim(std::string_view(ptr, s.data() + s.size() - ptr));
   if (unitText.empty()) {
     if (expected == dim::none) return value;

@@ -7,8 +7,8 @@
 
 namespace legsim {
 
-// Physical dimension as exponents of length, mass, time and plane angle. Angle is tracked as its own
-// dimension so that a bare number is never taken for degrees or radians by accident.
+// Physical dimension as exponents of length, mass, time and plane angle. Angle is tracked as its
+// own dimension so that a bare number is never taken for degrees or radians by accident.
 struct Dimension {
   std::array<int, 4> exp{0, 0, 0, 0};  // L, M, T, angle
   bool operator==(const Dimension&) const = default;
@@ -26,16 +26,17 @@ constexpr Dimension acceleration{{1, 0, -2, 0}};
 constexpr Dimension angularVelocity{{0, 0, -1, 1}};
 constexpr Dimension force{{1, 1, -2, 0}};
 constexpr Dimension moment{{2, 1, -2, 0}};
-constexpr Dimension stiffness{{0, 1, -2, 0}};         // N/m
-constexpr Dimension damping{{0, 1, -1, 0}};           // N*s/m
-constexpr Dimension rotStiffness{{2, 1, -2, -1}};     // N*m/rad
-constexpr Dimension rotDamping{{2, 1, -1, -1}};       // N*m*s/rad
-constexpr Dimension pressure{{-1, 1, -2, 0}};         // Pa
-constexpr Dimension energy{{2, 1, -2, 0}};            // J
-constexpr Dimension inertia{{2, 1, 0, 0}};            // kg*m^2
+constexpr Dimension stiffness{{0, 1, -2, 0}};      // N/m
+constexpr Dimension damping{{0, 1, -1, 0}};        // N*s/m
+constexpr Dimension rotStiffness{{2, 1, -2, -1}};  // N*m/rad
+constexpr Dimension rotDamping{{2, 1, -1, -1}};    // N*m*s/rad
+constexpr Dimension pressure{{-1, 1, -2, 0}};      // Pa
+constexpr Dimension energy{{2, 1, -2, 0}};         // J
+constexpr Dimension inertia{{2, 1, 0, 0}};         // kg*m^2
 }  // namespace dim
 
-// A unit expression parsed into its SI factor and dimension, e.g. "N*m/deg" -> (180/pi, rotStiffness).
+// A unit expression parsed into its SI factor and dimension, e.g. "N*m/deg" -> (180/pi,
+// rotStiffness).
 struct Unit {
   double toSI = 1.0;
   Dimension dimension;

@@ -24,7 +24,8 @@ void KneeProbe::listChannels(std::vector<ChannelSpec>& out) const {
   out.push_back({k_.name + ".flexion", "rad"});
 }
 
-void KneeProbe::sample(const RigidSystem& sys, const std::vector<dJointFeedback>&, double* out) const {
+void KneeProbe::sample(const RigidSystem& sys, const std::vector<dJointFeedback>&,
+                       double* out) const {
   KneeKinematics m = measureKnee(sys, k_);
   out[0] = m.shearML - init_.shearML;
   out[1] = m.shearAP - init_.shearAP;

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 namespace legsim {
@@ -28,29 +28,36 @@ bool endsWith(const std::string& s, const std::string& tail) {
 void writeSummary(const Simulation& sim, const RunStatus& status, const std::string& path) {
   using nlohmann::json;
   const Model& m = sim.model();
-  Simulation& s = const_cast<Simulation&>(sim);
-  const ChannelRecorder& rec = s.recorder();
+  const ChannelRecorder& rec = sim.recorder();
   json j;
   j["schema"] = "legsim.summary/1";
   j["scenario"] = {{"name", m.name}, {"description", m.description}};
-  j["status"] = {{"completed", status.completed}, {"message", status.message},
-                 {"simulated_time_s", sim.time()}, {"steps", sim.steps()},
+  j["status"] = {{"completed", status.completed},
+                 {"message", status.message},
+                 {"simulated_time_s", sim.time()},
+                 {"steps", sim.steps()},
                  {"wall_time_s", status.wallSeconds}};
   json headlines = json::array();
   for (const auto& h : m.headlines) {
     int c = rec.find(h.channel);
     if (c < 0) continue;
     Peak p = largestMagnitude(rec.peak(c));
-    headlines.push_back({{"label", h.label}, {"channel", h.channel}, {"unit", rec.spec(c).unit},
-                         {"peak", p.value}, {"time_s", p.time}});
+    headlines.push_back({{"label", h.label},
+                         {"channel", h.channel},
+                         {"unit", rec.spec(c).unit},
+                         {"peak", p.value},
+                         {"time_s", p.time}});
   }
   j["headline"] = headlines;
   json peaks = json::object();
   for (int c = 0; c < rec.size(); ++c) {
     const auto& spec = rec.spec(c);
     const auto& p = rec.peak(c);
-    peaks[spec.name] = {{"unit", spec.unit}, {"max", p.maxValue}, {"max_time_s", p.maxTime},
-                        {"min", p.minValue}, {"min_time_s", p.minTime}};
+    peaks[spec.name] = {{"unit", spec.unit},
+                        {"max", p.maxValue},
+                        {"max_time_s", p.maxTime},
+                        {"min", p.minValue},
+                        {"min_time_s", p.minTime}};
   }
   j["peaks"] = peaks;
   json failures = json::array();
@@ -58,10 +65,16 @@ void writeSummary(const Simulation& sim, const RunStatus& status, const std::str
     failures.push_back({{"element", e.element}, {"event", e.what}, {"time_s", e.time}});
   j["ligament_failures"] = failures;
   const EnergyBalance& e = sim.energy();
-  j["energy_J"] = {{"kinetic", e.kinetic}, {"gravity", e.gravity}, {"stored", e.stored},
-                   {"dissipated_viscous", e.dissipated}, {"input_work", e.inputWork},
-                   {"constraint_work", e.constraintWork}, {"initial", e.initial},
-                   {"balance_error", rec.currentValues().back()}, {"scale", sim.energyScale()}};
+  j["energy_J"] = {{"kinetic", e.kinetic},
+                   {"gravity", e.gravity},
+                   {"stored", e.stored},
+                   {"dissipated_viscous", e.dissipated},
+                   {"dissipated_hysteresis_damage", e.dissipatedState},
+                   {"input_work", e.inputWork},
+                   {"constraint_work", e.constraintWork},
+                   {"initial", e.initial},
+                   {"balance_error", e.error()},
+                   {"scale", sim.energyScale()}};
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
   out << j.dump(2) << "\n";
@@ -69,11 +82,11 @@ void writeSummary(const Simulation& sim, const RunStatus& status, const std::str
 
 std::string summaryTable(const Simulation& sim, const RunStatus& status) {
   const Model& m = sim.model();
-  const ChannelRecorder& rec = const_cast<Simulation&>(sim).recorder();
+  const ChannelRecorder& rec = sim.recorder();
   std::ostringstream os;
   char line[256];
-  os << "scenario " << m.name << (status.completed ? "" : "  (STOPPED EARLY: " + status.message + ")")
-     << "\n";
+  os << "scenario " << m.name
+     << (status.completed ? "" : "  (STOPPED EARLY: " + status.message + ")") << "\n";
   for (const auto& h : m.headlines) {
     int c = rec.find(h.channel);
     if (c < 0) continue;
@@ -111,8 +124,9 @@ std::string summaryTable(const Simulation& sim, const RunStatus& status) {
                   (element + " failed").c_str(), f.first, f.second * 1e3);
     os << line;
   }
-  std::snprintf(line, sizeof line, "  energy balance error %.3g J of %.3g J; %ld steps in %.2f s wall\n",
-                rec.currentValues().back(), sim.energyScale(), sim.steps(), status.wallSeconds);
+  std::snprintf(line, sizeof line,
+                "  energy balance error %.3g J of %.3g J; %ld steps in %.2f s wall\n",
+                sim.energy().error(), sim.energyScale(), sim.steps(), status.wallSeconds);
   os << line;
   return os.str();
 }

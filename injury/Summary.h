@@ -8,8 +8,8 @@
 namespace legsim {
 
 struct RunStatus {
-  bool completed = true;   // false when the run diverged or failed
-  std::string message;     // why it stopped early
+  bool completed = true;  // false when the run diverged or failed
+  std::string message;    // why it stopped early
   double wallSeconds = 0.0;
 };
 

@@ -105,14 +105,13 @@ void standOnGround(Model& m, const LowerLimbShapes& shapes, double height) {
 // by the gap: the impactor starts just off the skin, aimed at the given point.
 void placeClearOf(Model& m, int body, const CollisionShape& shape, const LowerLimbShapes& legs,
                   const Vec3& aim, const Vec3& dir, double gap) {
-  RigidSystem sys(Vec3::Zero());
-  for (const auto& b : m.bodies) sys.addBody(b.name, b.inertia, b.p_WB, b.R_WB);
+  auto sys = makeInitialSystem(m);
   Vec3 p = aim;
   auto touching = [&] {
-    sys.setPose(body, p, m.bodies[body].R_WB);
+    sys->setPose(body, p, m.bodies[body].R_WB);
     ContactPoint c;
     for (const auto& f : legs.flesh)
-      if (collideShapes(sys, shape, f, &c, 1) > 0) return true;
+      if (collideShapes(*sys, shape, f, &c, 1) > 0) return true;
     return false;
   };
   for (int i = 0; i < 2000 && touching(); ++i) p -= dir * 0.5e-3;
@@ -128,7 +127,8 @@ void readSimulation(const TomlReader& s, Model& m) {
   m.gravity = s.vector("gravity", dim::acceleration, Vec3(0, -9.81, 0));
   m.energyTolerance = s.number("energy_tolerance", 0.25);
   if (m.endTime <= 0) s.fail("end_time", "must be positive");
-  if (m.timeStep <= 0 || m.timeStep > m.endTime) s.fail("time_step", "must be positive and below end_time");
+  if (m.timeStep <= 0 || m.timeStep > m.endTime)
+    s.fail("time_step", "must be positive and below end_time");
   if (m.outputInterval < m.timeStep) s.fail("output_interval", "must be at least the time step");
 }
 
@@ -149,7 +149,8 @@ LowerLimbOptions readModel(const TomlReader& r, const TomlReader& posture) {
     auto known = kneeLigamentNames();
     for (const auto& name : ligs->keys()) {
       if (std::find(known.begin(), known.end(), name) == known.end())
-        ligs->fail(name, "unknown ligament; known: ACL, PCL, MCL, LCL, PFL, capsule, PT, mPFL, lPFL");
+        ligs->fail(name,
+                   "unknown ligament; known: ACL, PCL, MCL, LCL, PFL, capsule, PT, mPFL, lPFL");
       TomlReader l = ligs->table(name);
       LigamentOverride ov;
       ov.stiffnessScale = l.number("stiffness_scale", 1.0);
@@ -169,8 +170,8 @@ void readFixtures(const TomlReader& root, Model& m) {
   for (const auto& f : root.arrayOfTables("fixtures")) {
     FixtureSpec s;
     std::string kind = f.choice("kind", {"clamp", "pin", "slider", "hinge"}, "clamp");
-    s.kind = kind == "clamp" ? FixtureSpec::Kind::Clamp
-             : kind == "pin" ? FixtureSpec::Kind::Pin
+    s.kind = kind == "clamp"    ? FixtureSpec::Kind::Clamp
+             : kind == "pin"    ? FixtureSpec::Kind::Pin
              : kind == "slider" ? FixtureSpec::Kind::Slider
                                 : FixtureSpec::Kind::Hinge;
     s.body = bodyIndex(m, f, "body");
@@ -194,9 +195,12 @@ void readFixtures(const TomlReader& root, Model& m) {
 }
 
 void readSurfaces(const TomlReader& root, Model& m, LowerLimbShapes& shapes) {
-  auto addSurface = [&](const TomlReader& t, const std::string& name, const Vec3& n, double offset) {
+  auto addSurface = [&](const TomlReader& t, const std::string& name, const Vec3& n,
+                        double offset) {
     double mu = t.number("friction");
     if (mu < 0) t.fail("friction", "must be >= 0");
+    // Defaults: a shoe sole on a rigid floor, representative (5 mm under a 1 kN point load; the
+    // damping gives about 70 % of critical against a 10 kg share of body mass).
     double k = t.quantity("stiffness", dim::stiffness, 2e5);
     double c = t.quantity("damping", dim::damping, 2e3);
     if (k <= 0) t.fail("stiffness", "must be positive");
@@ -249,13 +253,15 @@ void readImpactors(const TomlReader& root, Model& m, const LowerLimbShapes& shap
       Vec3 axis = t.vector("axis", dim::none).normalized();
       Mat3 R = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), axis).toRotationMatrix();
       s = makeCylinder(name + ".face", index, Vec3::Zero(), R, r, len);
-      Vec3 I(mass * (3 * r * r + len * len) / 12, mass * (3 * r * r + len * len) / 12, mass * r * r / 2);
+      Vec3 I(mass * (3 * r * r + len * len) / 12, mass * (3 * r * r + len * len) / 12,
+             mass * r * r / 2);
       b.inertia.I_Com = R * Mat3(I.asDiagonal()) * R.transpose();
     } else if (shape == "box") {
       Vec3 size = t.vector("size", dim::length);
       s = makeBox(name + ".face", index, Vec3::Zero(), Mat3::Identity(), size);
       Vec3 sq = size.cwiseProduct(size);
-      b.inertia.I_Com = (mass / 12 * Vec3(sq.y() + sq.z(), sq.x() + sq.z(), sq.x() + sq.y())).asDiagonal();
+      b.inertia.I_Com =
+          (mass / 12 * Vec3(sq.y() + sq.z(), sq.x() + sq.z(), sq.x() + sq.y())).asDiagonal();
     } else {
       double r = t.quantity("radius", dim::length);
       s = makeSphere(name + ".face", index, Vec3::Zero(), r);
@@ -283,13 +289,15 @@ std::unique_ptr<Model> loadScenario(const std::string& text, const std::string& 
   try {
     root = toml::parse(text, file);
   } catch (const toml::parse_error& e) {
-    throw InputError(file + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+    throw InputError(file + ":" + std::to_string(e.source().begin.line) + ": " +
+                     std::string(e.description()));
   }
   for (const auto& o : overrides) applyOverride(root, o);
   TomlReader r(root, file);
   auto m = std::make_unique<Model>();
   readSimulation(r.table("simulation"), *m);
-  TomlReader posture = r.has("posture") ? r.table("posture") : TomlReader(toml::table{}, file, "posture");
+  TomlReader posture =
+      r.has("posture") ? r.table("posture") : TomlReader(toml::table{}, file, "posture");
   static const toml::table empty;
   TomlReader modelTable = r.has("model") ? r.table("model") : TomlReader(empty, file, "model");
   LowerLimbOptions o = readModel(modelTable, posture);
@@ -301,14 +309,17 @@ std::unique_ptr<Model> loadScenario(const std::string& text, const std::string& 
   for (const char* side : {"right", "left"}) {
     std::string k = std::string(side) + ".knee";
     if ((std::string(side) == "right" ? o.right : o.left)) {
-      m->headlines.push_back({k + ".bending_angle", std::string(side) + " knee bending angle (valgus +)"});
-      m->headlines.push_back({k + ".shear_displacement", std::string(side) + " knee shear displacement (medial +)"});
+      m->headlines.push_back(
+          {k + ".bending_angle", std::string(side) + " knee bending angle (valgus +)"});
+      m->headlines.push_back(
+          {k + ".shear_displacement", std::string(side) + " knee shear displacement (medial +)"});
     }
   }
   return m;
 }
 
-std::unique_ptr<Model> loadScenarioFile(const std::string& pathOrName, const std::vector<std::string>& overrides) {
+std::unique_ptr<Model> loadScenarioFile(const std::string& pathOrName,
+                                        const std::vector<std::string>& overrides) {
   std::ifstream in(pathOrName);
   if (in) {
     std::stringstream ss;
@@ -317,7 +328,8 @@ std::unique_ptr<Model> loadScenarioFile(const std::string& pathOrName, const std
   }
   for (const auto& s : builtinScenarios())
     if (s.name == pathOrName) return loadScenario(embeddedFile(s.path), s.path, overrides);
-  throw InputError(pathOrName + ": no such file, and no built-in scenario of that name (see `legsim list`)");
+  throw InputError(pathOrName +
+                   ": no such file, and no built-in scenario of that name (see `legsim list`)");
 }
 
 std::vector<ScenarioInfo> builtinScenarios() {

@@ -52,8 +52,9 @@ std::string TomlReader::requireString(const std::string& key, const std::string&
 }
 
 double TomlReader::quantity(const std::string& key, const Dimension& d) const {
-  std::string text = requireString(key, d.describe() + " as a string such as \"1.5 " +
-                                            (d == dim::none ? std::string("") : std::string("<unit>")) + "\"");
+  std::string text =
+      requireString(key, d.describe() + " as a string such as \"1.5 " +
+                             (d == dim::none ? std::string("") : std::string("<unit>")) + "\"");
   try {
     return parseQuantity(text, d);
   } catch (const std::invalid_argument& e) {
@@ -85,11 +86,13 @@ std::vector<double> TomlReader::list(const std::string& key, const Dimension& d)
   if (values.empty()) fail(key, "expected at least one number, got \"" + text + "\"");
   double factor = 1.0;
   if (unitText.empty()) {
-    if (!(d == dim::none)) fail(key, "missing unit: expected " + d.describe() + ", got \"" + text + "\"");
+    if (!(d == dim::none))
+      fail(key, "missing unit: expected " + d.describe() + ", got \"" + text + "\"");
   } else {
     try {
       Unit u = parseUnit(unitText);
-      if (!(u.dimension == d)) throw std::invalid_argument("wrong unit '" + unitText + "': expected " + d.describe());
+      if (!(u.dimension == d))
+        throw std::invalid_argument("wrong unit '" + unitText + "': expected " + d.describe());
       factor = u.toSI;
     } catch (const std::invalid_argument& e) {
       fail(key, std::string(e.what()) + ", got \"" + text + "\"");
@@ -134,7 +137,9 @@ bool TomlReader::boolean(const std::string& key, bool fallback) const {
   return n->as_boolean()->get();
 }
 
-std::string TomlReader::string(const std::string& key) const { return requireString(key, "a string"); }
+std::string TomlReader::string(const std::string& key) const {
+  return requireString(key, "a string");
+}
 
 std::string TomlReader::string(const std::string& key, const std::string& fallback) const {
   return has(key) ? string(key) : (used_->insert(key), fallback);

@@ -2,13 +2,13 @@
 // Checked access to a TOML table: every value is read with its expected type and unit, every key
 // that is read is marked, and finish() reports the first key that nobody read (unknown keys are
 // errors). Every message names the file, the line, the dotted key and what was expected.
+#include <toml++/toml.h>
+
 #include <memory>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <toml++/toml.h>
 
 #include "core/Math.h"
 #include "core/Units.h"
@@ -36,17 +36,19 @@ class TomlReader {
   std::string choice(const std::string& key, const std::vector<std::string>& options,
                      const std::string& fallback) const;
 
-  TomlReader table(const std::string& key) const;            // required sub-table
+  TomlReader table(const std::string& key) const;  // required sub-table
   std::optional<TomlReader> optionalTable(const std::string& key) const;
   std::vector<TomlReader> arrayOfTables(const std::string& key) const;  // [[key]], may be empty
-  std::vector<std::string> keys() const;                      // keys of this table
+  std::vector<std::string> keys() const;                                // keys of this table
 
   // Throws InputError for a value that is read but wrong: "<file>:<line>: <key>: <message>".
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
   // Throws InputError for the first key of this table (recursively) that was never read.
   void finish() const;
   const std::string& file() const { return file_; }
-  std::string dotted(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  std::string dotted(const std::string& key) const {
+    return path_.empty() ? key : path_ + "." + key;
+  }
 
  private:
   const toml::node* node(const std::string& key) const;

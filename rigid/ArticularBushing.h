@@ -1,6 +1,6 @@
 #pragma once
-// A compliant ball-and-socket articulation (hip: femoral head in the acetabulum; ankle: talus in the
-// mortise): an isotropic linear spring-damper that keeps a point of the child at a point of the
+// A compliant ball-and-socket articulation (hip: femoral head in the acetabulum; ankle: talus in
+// the mortise): an isotropic linear spring-damper that keeps a point of the child at a point of the
 // parent. Rotations are left to the joint capsule. It stands in for the bony and cartilage contact
 // of a congruent joint, whose translations stay around a millimetre.
 #include "core/ForceElement.h"

@@ -13,8 +13,8 @@
 namespace legsim {
 
 CollisionShape makeSphere(std::string name, int body, const Vec3& c, double r) {
-  CollisionShape s{std::move(name), body, CollisionShape::Kind::Sphere, c, Mat3::Identity(), r,
-                   std::make_shared<fcl::Sphered>(r)};
+  CollisionShape s{std::move(name),  body, CollisionShape::Kind::Sphere,     c,
+                   Mat3::Identity(), r,    std::make_shared<fcl::Sphered>(r)};
   return s;
 }
 
@@ -22,27 +22,46 @@ CollisionShape makeCapsule(std::string name, int body, const Vec3& a, const Vec3
   Vec3 axis = b - a;
   double len = axis.norm();
   Mat3 R = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), axis / len).toRotationMatrix();
-  CollisionShape s{std::move(name),      body, CollisionShape::Kind::Capsule, 0.5 * (a + b), R,
-                   0.5 * len + r, std::make_shared<fcl::Capsuled>(r, len)};
+  CollisionShape s{std::move(name),
+                   body,
+                   CollisionShape::Kind::Capsule,
+                   0.5 * (a + b),
+                   R,
+                   0.5 * len + r,
+                   std::make_shared<fcl::Capsuled>(r, len)};
   return s;
 }
 
 CollisionShape makeBox(std::string name, int body, const Vec3& c, const Mat3& R, const Vec3& size) {
-  CollisionShape s{std::move(name), body, CollisionShape::Kind::Box, c, R, 0.5 * size.norm(),
+  CollisionShape s{std::move(name),
+                   body,
+                   CollisionShape::Kind::Box,
+                   c,
+                   R,
+                   0.5 * size.norm(),
                    std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z())};
   return s;
 }
 
 CollisionShape makeCylinder(std::string name, int body, const Vec3& c, const Mat3& R, double r,
                             double len) {
-  CollisionShape s{std::move(name), body, CollisionShape::Kind::Cylinder, c, R,
-                   std::hypot(r, 0.5 * len), std::make_shared<fcl::Cylinderd>(r, len)};
+  CollisionShape s{std::move(name),
+                   body,
+                   CollisionShape::Kind::Cylinder,
+                   c,
+                   R,
+                   std::hypot(r, 0.5 * len),
+                   std::make_shared<fcl::Cylinderd>(r, len)};
   return s;
 }
 
 CollisionShape makeHalfSpace(std::string name, int body, const Vec3& n, double offset) {
-  CollisionShape s{std::move(name), body, CollisionShape::Kind::HalfSpace, Vec3::Zero(),
-                   Mat3::Identity(), std::numeric_limits<double>::infinity(),
+  CollisionShape s{std::move(name),
+                   body,
+                   CollisionShape::Kind::HalfSpace,
+                   Vec3::Zero(),
+                   Mat3::Identity(),
+                   std::numeric_limits<double>::infinity(),
                    std::make_shared<fcl::Halfspaced>(n.normalized(), offset)};
   return s;
 }

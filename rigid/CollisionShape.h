@@ -1,10 +1,10 @@
 #pragma once
 // A collision shape fixed on a body (or the world), with its pose in the body frame. Geometry is
 // FCL's; capsules and cylinders have their axis along the shape frame's z (FCL convention).
+#include <fcl/geometry/collision_geometry.h>
+
 #include <memory>
 #include <string>
-
-#include <fcl/geometry/collision_geometry.h>
 
 #include "core/RigidSystem.h"
 
@@ -32,9 +32,9 @@ CollisionShape makeCylinder(std::string name, int body, const Vec3& centre, cons
 CollisionShape makeHalfSpace(std::string name, int body, const Vec3& normal, double offset);
 
 struct ContactPoint {
-  Vec3 p_W;       // contact point, m
-  Vec3 n_W;       // unit normal, from shape a toward shape b
-  double depth;   // penetration, m (> 0)
+  Vec3 p_W;      // contact point, m
+  Vec3 n_W;      // unit normal, from shape a toward shape b
+  double depth;  // penetration, m (> 0)
 };
 
 // Deepest contact (up to maxContacts) between two shapes at the current body poses.

@@ -2,9 +2,9 @@
 // Normal force laws for padded contacts (impactor foam and leg flesh, articular cartilage).
 // Loading curve F_load(d) of the deflection d >= 0, either a power law k d^n (n = 2 is the elastic
 // foundation of a sphere on a thin layer, Blankevoort 1991 cartilage) or a piecewise-linear table
-// (foam and flesh force-deflection). Optional hysteresis: after the deflection peaks at d_max the force
-// unloads along a line of slope unloadStiffness, so F = max(0, F_load(d_max) - k_u (d_max - d)).
-// A viscous term c * d-dot is added and the total is kept >= 0 (no adhesion).
+// (foam and flesh force-deflection). Optional hysteresis: after the deflection peaks at d_max the
+// force unloads along a line of slope unloadStiffness, so F = max(0, F_load(d_max) - k_u (d_max -
+// d)). A viscous term c * d-dot is added and the total is kept >= 0 (no adhesion).
 //
 // Energy: stored = F_el^2 / (2 k_u) with hysteresis (E_load(d) without), and the energy lost to the
 // hysteresis is E_load(d_max) - F_load(d_max)^2 / (2 k_u), a function of d_max alone.

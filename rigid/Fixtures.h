@@ -1,7 +1,7 @@
 #pragma once
 // Test-rig boundary conditions: hard ODE joints where a scenario fixes something (clamps, pins,
-// sliders, hinges to the world), the glue that holds a long bone's three pieces together outside the
-// impact window, and applied loads such as a 400 N axial preload.
+// sliders, hinges to the world), the glue that holds a long bone's three pieces together outside
+// the impact window, and applied loads such as a 400 N axial preload.
 #include <string>
 
 #include "core/ForceElement.h"
@@ -12,18 +12,18 @@ struct FixtureSpec {
   enum class Kind { Clamp, Pin, Slider, Hinge, Glue };
   std::string name;
   Kind kind = Kind::Clamp;
-  int body = kGround;            // the constrained body (first body of a glue)
-  int other = kGround;           // kGround for rig fixtures; the second piece for glue
-  Vec3 p_W = Vec3::Zero();       // anchor (pin, hinge; section point of a glue), world, at start
-  Vec3 axis_W = Vec3::UnitX();   // slider or hinge axis, world
+  int body = kGround;           // the constrained body (first body of a glue)
+  int other = kGround;          // kGround for rig fixtures; the second piece for glue
+  Vec3 p_W = Vec3::Zero();      // anchor (pin, hinge; section point of a glue), world, at start
+  Vec3 axis_W = Vec3::UnitX();  // slider or hinge axis, world
 };
 
 // A constant force at a point of a body: direction fixed in the world or following the body.
 struct AppliedLoadSpec {
   std::string name;
   int body = kGround;
-  Vec3 p_B = Vec3::Zero();       // point of application in the body frame, m
-  Vec3 force = Vec3::Zero();     // N, in world axes, or in body axes when followsBody
+  Vec3 p_B = Vec3::Zero();    // point of application in the body frame, m
+  Vec3 force = Vec3::Zero();  // N, in world axes, or in body axes when followsBody
   bool followsBody = false;
 };
 

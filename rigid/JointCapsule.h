@@ -5,8 +5,8 @@
 // adduction, rotation as in OpenSim. Each angle has a range [lower, upper]: inside it only a weak
 // neutral stiffness acts; outside it, a limit stiffness that ramps in over a transition width, with
 // damping ramped the same way - the form of OpenSim's CoordinateLimitForce.
-// The generalized torques Q are mapped to body torques with tau = E^-T Q, E being the map from q-dot
-// to the relative angular velocity, so that the element's power equals Q . q-dot exactly.
+// The generalized torques Q are mapped to body torques with tau = E^-T Q, E being the map from
+// q-dot to the relative angular velocity, so that the element's power equals Q . q-dot exactly.
 #include <array>
 
 #include "core/ForceElement.h"

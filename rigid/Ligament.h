@@ -1,6 +1,7 @@
 #pragma once
-// A ligament as a bundle set of tension-only nonlinear fibres (Blankevoort & Huiskes 1991 law, as in
-// OpenSim's Blankevoort1991Ligament and the Lenhart 2015 knee), with damping and progressive failure.
+// A ligament as a bundle set of tension-only nonlinear fibres (Blankevoort & Huiskes 1991 law, as
+// in OpenSim's Blankevoort1991Ligament and the Lenhart 2015 knee), with damping and progressive
+// failure.
 //
 // Per fibre, strain e = (l - l0)/l0 and
 //   F_el = 0                       for e <= 0
@@ -9,8 +10,8 @@
 //   F_d  = c * de/dt               only while stretched and lengthening (Blankevoort 1991)
 // k is the linear stiffness in N per unit strain, e_t the transition strain.
 // Failure: when e exceeds the failure strain or F_el the failure force, the fibre's stiffness ramps
-// to zero over `failure_ramp_steps` time steps (Soni 2007: 100 steps, the nodes keeping their mass).
-// The elastic energy lost by the ramp counts as dissipated.
+// to zero over `failure_ramp_steps` time steps (Soni 2007: 100 steps, the nodes keeping their
+// mass). The elastic energy lost by the ramp counts as dissipated.
 #include <string>
 #include <vector>
 
@@ -20,14 +21,14 @@
 namespace legsim {
 
 struct LigamentFibreParams {
-  std::string name;                  // e.g. "ACLam3"
-  FibrePath path;                    // attachments (and wrap via points)
-  double stiffness = 0.0;            // k, N per unit strain
-  double slackLength = 0.0;          // l0, m
-  double transitionStrain = 0.06;    // e_t (Blankevoort 1991 default)
-  double damping = 0.003;            // c, N*s per unit strain (OpenSim Blankevoort1991Ligament default)
-  double failureStrain = 1e9;        // strain at failure onset (none by default)
-  double failureForce = 1e12;        // elastic force at failure onset, N (none by default)
+  std::string name;                // e.g. "ACLam3"
+  FibrePath path;                  // attachments (and wrap via points)
+  double stiffness = 0.0;          // k, N per unit strain
+  double slackLength = 0.0;        // l0, m
+  double transitionStrain = 0.06;  // e_t (Blankevoort 1991 default)
+  double damping = 0.003;      // c, N*s per unit strain (OpenSim Blankevoort1991Ligament default)
+  double failureStrain = 1e9;  // strain at failure onset (none by default)
+  double failureForce = 1e12;  // elastic force at failure onset, N (none by default)
 };
 
 // F_el(e) for one fibre and its strain energy density integral (N*strain) used for energy checks.

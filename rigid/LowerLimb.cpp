@@ -16,20 +16,22 @@
 namespace legsim {
 namespace {
 
-// --- Geometry of the Lenhart et al. 2015 model (right side, unscaled, m), from lenhart2015.osim. ---
-const Vec3 kHipInPelvis(-0.0673, -0.0832, 0.0924);         // hip_r joint, parent frame translation
-const Vec3 kKneeInFemur(-0.00555, -0.37418, -0.00117);     // femur_femur_distal_r weld offset
-const Vec3 kAnkleInTibia(-0.01008 + 0.006, -0.40331, 0.0);  // ankle_r in tibia_r, moved to tibia_proximal
-const Vec3 kPatellaInKnee(0.053, 0.005, 0.004);            // pf_r default pf_tx, pf_ty, pf_tz
+// --- Geometry of the Lenhart et al. 2015 model (right side, unscaled, m), from lenhart2015.osim.
+// ---
+const Vec3 kHipInPelvis(-0.0673, -0.0832, 0.0924);      // hip_r joint, parent frame translation
+const Vec3 kKneeInFemur(-0.00555, -0.37418, -0.00117);  // femur_femur_distal_r weld offset
+const Vec3 kAnkleInTibia(-0.01008 + 0.006, -0.40331,
+                         0.0);                   // ankle_r in tibia_r, moved to tibia_proximal
+const Vec3 kPatellaInKnee(0.053, 0.005, 0.004);  // pf_r default pf_tx, pf_ty, pf_tz
 
 // Patellar tracking against knee flexion (0..120 deg in 10 deg knots): translation in the femur's
 // axes and rotation about z, from the Rajagopal 2016 patellofemoral coupling (parameters.md §1.3).
 // Used as changes from the extended pose.
-constexpr double kPfX[] = {0.0524, 0.0488, 0.0437, 0.0371, 0.0296, 0.0216, 0.0136,
+constexpr double kPfX[] = {0.0524, 0.0488,  0.0437,  0.0371,  0.0296,  0.0216, 0.0136,
                            0.0057, -0.0019, -0.0088, -0.0148, -0.0196, -0.0227};
-constexpr double kPfY[] = {-0.0108, -0.019, -0.0263, -0.0322, -0.0367, -0.0395, -0.0408,
+constexpr double kPfY[] = {-0.0108, -0.019,  -0.0263, -0.0322, -0.0367, -0.0395, -0.0408,
                            -0.0404, -0.0384, -0.0349, -0.0301, -0.0245, -0.0187};
-constexpr double kPfRot[] = {0.00114, -0.00629, -0.10558, -0.25368, -0.41424, -0.57905, -0.74724,
+constexpr double kPfRot[] = {0.00114,  -0.00629, -0.10558, -0.25368, -0.41424, -0.57905, -0.74724,
                              -0.91799, -1.09044, -1.26379, -1.43763, -1.61186, -1.78634};
 
 double interpolateKnots(const double* y, double flexion) {
@@ -49,7 +51,8 @@ constexpr double kPatellaMassFraction = 0.0862 / 75.34;
 // ACL: Woo 1991, 2160 N ultimate load at 242 N/mm -> 8.9 mm over the 31 mm ACL (Harner 1999);
 // PCL: taken equal to the ACL (Kennedy 1976: PCL at least as strong as the ACL);
 // MCL: Wilson 2012, 799 N at 63 N/mm -> 12.7 mm over the 87.5 mm MCL;
-// LCL: Wilson 2012, 392 N at a stiffness like the MCL's -> 6.2 mm over the 61.3 mm LCL (LaPrade 2003).
+// LCL: Wilson 2012, 392 N at a stiffness like the MCL's -> 6.2 mm over the 61.3 mm LCL (LaPrade
+// 2003).
 double defaultFailureStrain(const std::string& ligament) {
   if (ligament == "ACL" || ligament == "PCL") return 8.9 / 31.0;
   if (ligament == "MCL") return 12.7 / 87.5;
@@ -130,7 +133,8 @@ class LegBuilder {
     p_WF_ = o_.p_WPelvis + o_.R_WPelvis * hip_P_;
     R_WT_ = R_WF_ * rotationZXY(Vec3(-q.kneeFlexion, 0, 0));
     p_WT_ = p_WF_ + R_WF_ * knee_F_;
-    R_WFoot_ = R_WT_ * rotationZXY(Vec3(q.ankleDorsiflexion, -z * q.ankleInversion, -z * q.ankleRotation));
+    R_WFoot_ =
+        R_WT_ * rotationZXY(Vec3(q.ankleDorsiflexion, -z * q.ankleInversion, -z * q.ankleRotation));
     p_WFoot_ = p_WT_ + R_WT_ * ankle_T_;
   }
 
@@ -142,7 +146,8 @@ class LegBuilder {
     auto pieces = splitSegment(thigh, {o_.boneCuts[0], o_.boneCuts[1]});
     const char* names[] = {"femur_prox", "femur_shaft", "femur_dist"};
     for (int i = 0; i < 3; ++i)
-      femur_[i] = addBody(names[i], pieceInertia(pieces[i], Vec3::Zero(), knee_F_, thigh.length), p_WF_, R_WF_);
+      femur_[i] = addBody(names[i], pieceInertia(pieces[i], Vec3::Zero(), knee_F_, thigh.length),
+                          p_WF_, R_WF_);
     glue("femur.upper", femur_[0], femur_[1], knee_F_ * o_.boneCuts[0]);
     glue("femur.lower", femur_[1], femur_[2], knee_F_ * o_.boneCuts[1]);
   }
@@ -151,7 +156,8 @@ class LegBuilder {
     auto pieces = splitSegment(shank_, {o_.boneCuts[0], o_.boneCuts[1]});
     const char* names[] = {"tibia_prox", "tibia_shaft", "tibia_dist"};
     for (int i = 0; i < 3; ++i)
-      tibia_[i] = addBody(names[i], pieceInertia(pieces[i], Vec3::Zero(), ankle_T_, shank_.length), p_WT_, R_WT_);
+      tibia_[i] = addBody(names[i], pieceInertia(pieces[i], Vec3::Zero(), ankle_T_, shank_.length),
+                          p_WT_, R_WT_);
     glue("tibia.upper", tibia_[0], tibia_[1], ankle_T_ * o_.boneCuts[0]);
     glue("tibia.lower", tibia_[1], tibia_[2], ankle_T_ * o_.boneCuts[1]);
   }
@@ -224,8 +230,9 @@ class LegBuilder {
       f.stiffness = std::stod(c[2]) * ov.stiffnessScale;
       f.slackLength = std::stod(c[3]) * sKnee_;
       f.failureStrain = ov.failureStrain > 0 ? ov.failureStrain : defaultFailureStrain(lig);
-      f.path = FibrePath({kneePoint(c[4], Vec3(std::stod(c[5]), std::stod(c[6]), std::stod(c[7]))),
-                          kneePoint(c[8], Vec3(std::stod(c[9]), std::stod(c[10]), std::stod(c[11])))});
+      f.path =
+          FibrePath({kneePoint(c[4], Vec3(std::stod(c[5]), std::stod(c[6]), std::stod(c[7]))),
+                     kneePoint(c[8], Vec3(std::stod(c[9]), std::stod(c[10]), std::stod(c[11])))});
       if (!groups.count(lig)) order.push_back(lig);
       groups[lig].push_back(std::move(f));
     }
@@ -240,22 +247,26 @@ class LegBuilder {
     // condyle centres sit 22 mm either side of the midline (between the collateral attachments at
     // 36-40 mm). Representative radii: condyle 25 mm, patella facet 15 mm.
     double s = sKnee_, R = 0.025 * s, plateau = -0.021 * s;
-    CollisionShape plateauBox = makeBox(s_.prefix + "tibial_plateau", tibia_[0], Vec3(0, plateau - 0.01 * s, 0),
-                                        Mat3::Identity(), Vec3(0.06, 0.02, 0.09) * s);
+    CollisionShape plateauBox =
+        makeBox(s_.prefix + "tibial_plateau", tibia_[0], Vec3(0, plateau - 0.01 * s, 0),
+                Mat3::Identity(), Vec3(0.06, 0.02, 0.09) * s);
     for (double side : {-1.0, 1.0}) {
       std::string which = side * s_.z > 0 ? "lateral" : "medial";
       CollisionShape condyle = makeSphere(s_.prefix + which + "_condyle", femur_[2],
                                           knee_F_ + Vec3(0, plateau + R, side * 0.022 * s), R);
-      m_.elements.push_back(std::make_unique<PaddedContact>(s_.prefix + "knee." + which + "_condyle",
-                                                            condyle, std::vector{plateauBox}, cartilageLaw(R)));
+      m_.elements.push_back(
+          std::make_unique<PaddedContact>(s_.prefix + "knee." + which + "_condyle", condyle,
+                                          std::vector{plateauBox}, cartilageLaw(R)));
     }
     double r = 0.015 * s;
     Vec3 facet = Vec3(-0.005 * s, 0, 0);
-    double trochlea = patellaInKnee_.x() - 0.005 * s - r;  // anterior femoral surface under the patella
+    double trochlea =
+        patellaInKnee_.x() - 0.005 * s - r;  // anterior femoral surface under the patella
     CollisionShape patella = makeSphere(s_.prefix + "patellar_facet", patella_, facet, r);
-    CollisionShape groove = makeBox(s_.prefix + "trochlea", femur_[2],
-                                    knee_F_ + Vec3(trochlea - 0.02, patellaInKnee_.y() + 0.01, patellaInKnee_.z()),
-                                    Mat3::Identity(), Vec3(0.04, 0.06, 0.05) * s);
+    CollisionShape groove =
+        makeBox(s_.prefix + "trochlea", femur_[2],
+                knee_F_ + Vec3(trochlea - 0.02, patellaInKnee_.y() + 0.01, patellaInKnee_.z()),
+                Mat3::Identity(), Vec3(0.04, 0.06, 0.05) * s);
     m_.elements.push_back(std::make_unique<PaddedContact>(s_.prefix + "knee.patellofemoral", groove,
                                                           std::vector{patella}, cartilageLaw(r)));
   }
@@ -271,75 +282,74 @@ class LegBuilder {
     };
     if (pelvis_ != -2) {
       m_.elements.push_back(std::make_unique<ArticularBushing>(
-          s_.prefix + "hip.articulation", BushingParams{pelvis_, femur_[0], hip_P_, Vec3::Zero(), kJointK, kJointC}));
+          s_.prefix + "hip.articulation",
+          BushingParams{pelvis_, femur_[0], hip_P_, Vec3::Zero(), kJointK, kJointC}));
       // Hip ranges: Rajagopal 2016 coordinate ranges. Limit stiffness, transition and damping: the
       // OpenSim ToyLanding model's CoordinateLimitForce (20 N*m/deg, 10 deg, 0.25 N*m*s/deg).
       CapsuleAxis flex{-30 * kDeg, 120 * kDeg, 20 / kDeg, 10 * kDeg, 0.25 / kDeg, 0.0};
       CapsuleAxis add{-50 * kDeg, 30 * kDeg, 20 / kDeg, 10 * kDeg, 0.25 / kDeg, 0.0};
       CapsuleAxis rot{-40 * kDeg, 40 * kDeg, 20 / kDeg, 10 * kDeg, 0.25 / kDeg, 0.0};
-      m_.elements.push_back(std::make_unique<JointCapsule>(s_.prefix + "hip.capsule", pelvis_, Mat3::Identity(),
-                                                           femur_[0], Mat3::Identity(),
-                                                           std::array{flex, mirrorRange(add), mirrorRange(rot)}));
+      m_.elements.push_back(std::make_unique<JointCapsule>(
+          s_.prefix + "hip.capsule", pelvis_, Mat3::Identity(), femur_[0], Mat3::Identity(),
+          std::array{flex, mirrorRange(add), mirrorRange(rot)}));
     }
-    // Knee flexion stop (thigh-calf contact): ToyLanding knee lower limit, 120 deg, 10 N*m/deg, 10 deg,
-    // 0.25 N*m*s/deg. Varus/valgus, rotation and hyperextension are left to the ligaments.
+    // Knee flexion stop (thigh-calf contact): ToyLanding knee lower limit, 120 deg, 10 N*m/deg, 10
+    // deg, 0.25 N*m*s/deg. Varus/valgus, rotation and hyperextension are left to the ligaments.
     CapsuleAxis kneeFlex{-120 * kDeg, 30 * kDeg, 10 / kDeg, 10 * kDeg, 0.25 / kDeg, 0.0};
     CapsuleAxis free{-kPi, kPi, 0.0, 2 * kDeg, 0.0, 0.0};
-    m_.elements.push_back(std::make_unique<JointCapsule>(s_.prefix + "knee.flexion_stop", femur_[2], Mat3::Identity(),
-                                                         tibia_[0], Mat3::Identity(), std::array{kneeFlex, free, free}));
+    m_.elements.push_back(std::make_unique<JointCapsule>(
+        s_.prefix + "knee.flexion_stop", femur_[2], Mat3::Identity(), tibia_[0], Mat3::Identity(),
+        std::array{kneeFlex, free, free}));
     m_.elements.push_back(std::make_unique<ArticularBushing>(
-        s_.prefix + "ankle.articulation", BushingParams{tibia_[2], foot_body_, ankle_T_, Vec3::Zero(), kJointK, kJointC}));
-    // Ankle: SoccerKick model limits (dorsiflexion 38 deg, plantarflexion 45 deg, 100 N*m/deg, 2 deg,
-    // 0.05 N*m*s/deg); inversion/eversion within the Rajagopal subtalar range (+-20 deg) and axial
-    // rotation +-10 deg (representative), with the same stiffness.
+        s_.prefix + "ankle.articulation",
+        BushingParams{tibia_[2], foot_body_, ankle_T_, Vec3::Zero(), kJointK, kJointC}));
+    // Ankle: SoccerKick model limits (dorsiflexion 38 deg, plantarflexion 45 deg, 100 N*m/deg, 2
+    // deg, 0.05 N*m*s/deg); inversion/eversion within the Rajagopal subtalar range (+-20 deg) and
+    // axial rotation +-10 deg (representative), with the same stiffness.
     CapsuleAxis dorsi{-45 * kDeg, 38 * kDeg, 100 / kDeg, 2 * kDeg, 0.05 / kDeg, 0.0};
     CapsuleAxis inv{-20 * kDeg, 20 * kDeg, 100 / kDeg, 2 * kDeg, 0.05 / kDeg, 0.0};
     CapsuleAxis arot{-10 * kDeg, 10 * kDeg, 100 / kDeg, 2 * kDeg, 0.05 / kDeg, 0.0};
-    m_.elements.push_back(std::make_unique<JointCapsule>(s_.prefix + "ankle.capsule", tibia_[2], Mat3::Identity(),
-                                                         foot_body_, Mat3::Identity(),
-                                                         std::array{dorsi, mirrorRange(inv), mirrorRange(arot)}));
+    m_.elements.push_back(std::make_unique<JointCapsule>(
+        s_.prefix + "ankle.capsule", tibia_[2], Mat3::Identity(), foot_body_, Mat3::Identity(),
+        std::array{dorsi, mirrorRange(inv), mirrorRange(arot)}));
   }
 
   void addShapes() {
     // Skin surfaces: radius = circumference / (2 pi) with representative 50th-percentile male
     // circumferences: thigh 0.50 m, knee 0.38 m, below the knee 0.36 m, calf 0.37 m, ankle 0.23 m.
     auto r = [&](double circumference) { return o_.fleshScale * circumference / (2 * kPi); };
-    const double L = shank_.length, F = thigh_.length;
+    const double F = thigh_.length;
     auto alongF = [&](double f) { return knee_F_ * f; };
     auto alongT = [&](double f) { return ankle_T_ * f; };
-    shapes_.flesh.push_back(makeCapsule(s_.prefix + "thigh", femur_[1], alongF(0.25), alongF(0.75), r(0.50)));
-    shapes_.flesh.push_back(makeSphere(s_.prefix + "knee", femur_[2], knee_F_ + Vec3(0.01, 0.0, 0) * (F / 0.42), r(0.38)));
-    shapes_.flesh.push_back(makeCapsule(s_.prefix + "upper_leg", tibia_[0], alongT(0.08), alongT(0.18), r(0.36)));
-    shapes_.flesh.push_back(makeCapsule(s_.prefix + "calf", tibia_[1], alongT(0.22), alongT(0.78), r(0.37)));
-    shapes_.flesh.push_back(makeCapsule(s_.prefix + "ankle", tibia_[2], alongT(0.82), alongT(0.97), r(0.23)));
-    (void)L;
-    // Soles: heel and the first and fifth metatarsal heads, 20 mm spheres whose lowest points lie at
-    // the ankle height of 0.039 x stature below the ankle centre (Winter 2009, Fig. 4.1).
+    shapes_.flesh.push_back(
+        makeCapsule(s_.prefix + "thigh", femur_[1], alongF(0.25), alongF(0.75), r(0.50)));
+    shapes_.flesh.push_back(makeSphere(s_.prefix + "knee", femur_[2],
+                                       knee_F_ + Vec3(0.01, 0.0, 0) * (F / 0.42), r(0.38)));
+    shapes_.flesh.push_back(
+        makeCapsule(s_.prefix + "upper_leg", tibia_[0], alongT(0.08), alongT(0.18), r(0.36)));
+    shapes_.flesh.push_back(
+        makeCapsule(s_.prefix + "calf", tibia_[1], alongT(0.22), alongT(0.78), r(0.37)));
+    shapes_.flesh.push_back(
+        makeCapsule(s_.prefix + "ankle", tibia_[2], alongT(0.82), alongT(0.97), r(0.23)));
+    // Soles: heel and the first and fifth metatarsal heads, 20 mm spheres whose lowest points lie
+    // at the ankle height of 0.039 x stature below the ankle centre (Winter 2009, Fig. 4.1).
     double rs = 0.02, y = -(0.039 * o_.stature - rs);
     Vec3 heel = mirror(kHeel * sFoot_, s_.z);
-    shapes_.soles.push_back(makeSphere(s_.prefix + "heel", foot_body_, Vec3(heel.x() + rs, y, heel.z()), rs));
-    shapes_.soles.push_back(makeSphere(s_.prefix + "mt1", foot_body_, mirror(Vec3(0.13 * sFoot_, y, -0.025), s_.z), rs));
-    shapes_.soles.push_back(makeSphere(s_.prefix + "mt5", foot_body_, mirror(Vec3(0.11 * sFoot_, y, 0.035), s_.z), rs));
+    shapes_.soles.push_back(
+        makeSphere(s_.prefix + "heel", foot_body_, Vec3(heel.x() + rs, y, heel.z()), rs));
+    shapes_.soles.push_back(makeSphere(s_.prefix + "mt1", foot_body_,
+                                       mirror(Vec3(0.13 * sFoot_, y, -0.025), s_.z), rs));
+    shapes_.soles.push_back(
+        makeSphere(s_.prefix + "mt5", foot_body_, mirror(Vec3(0.11 * sFoot_, y, 0.035), s_.z), rs));
   }
 
   void addProbes() {
-    RigidSystemView view(m_);
     KneeFrames k{s_.prefix + "knee", femur_[2], knee_F_, Mat3::Identity(), tibia_[0], s_.z};
-    m_.probes.push_back(std::make_unique<KneeProbe>(k, view.initialKnee(k)));
+    // Knee channels are zeroed at the initial pose.
+    m_.probes.push_back(std::make_unique<KneeProbe>(k, measureKnee(*makeInitialSystem(m_), k)));
     for (const auto& c : loadCells_)
       m_.probes.push_back(std::make_unique<LoadCellProbe>(c.name, c.fixture, c.body, c.p_BS));
   }
-
-  // Evaluates the knee kinematics of the initial pose (to zero the knee channels).
-  struct RigidSystemView {
-    explicit RigidSystemView(const Model& m) : m_(m) {}
-    KneeKinematics initialKnee(const KneeFrames& k) const {
-      RigidSystem sys(Vec3::Zero());
-      for (const auto& b : m_.bodies) sys.addBody(b.name, b.inertia, b.p_WB, b.R_WB);
-      return measureKnee(sys, k);
-    }
-    const Model& m_;
-  };
 
   struct LoadCellSpec {
     std::string name;
@@ -383,7 +393,8 @@ LowerLimbShapes buildLowerLimb(const LowerLimbOptions& o, Model& m) {
     if (o.upperBody) {
       // Everything above the pelvis: body mass less legs and pelvis (de Leva fractions). CoM and
       // inertia: Rajagopal 2016 torso (CoM 0.32 m above the lumbar joint), inertia scaled by mass.
-      double legs = 2 * (deleva::kThigh.massFraction + deleva::kShank.massFraction + deleva::kFoot.massFraction);
+      double legs = 2 * (deleva::kThigh.massFraction + deleva::kShank.massFraction +
+                         deleva::kFoot.massFraction);
       BodyInertia ub;
       ub.mass = o.bodyMass * (1.0 - legs - deleva::kPelvis.massFraction);
       ub.p_BCom = Vec3(-0.1007 - 0.03, 0.0815 + 0.32, 0) * s;
@@ -402,7 +413,8 @@ LowerLimbShapes buildLowerLimb(const LowerLimbOptions& o, Model& m) {
   if (o.right) leg.build({"right.", +1.0, o.rightPosture});
   if (o.left) leg.build({"left.", -1.0, o.leftPosture});
   std::vector<std::pair<std::string, int>> tracked;
-  for (size_t b = 0; b < m.bodies.size(); ++b) tracked.push_back({m.bodies[b].name, static_cast<int>(b)});
+  for (size_t b = 0; b < m.bodies.size(); ++b)
+    tracked.push_back({m.bodies[b].name, static_cast<int>(b)});
   m.probes.push_back(std::make_unique<BodyPositionProbe>(tracked));
   return shapes;
 }

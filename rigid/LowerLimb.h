@@ -1,7 +1,7 @@
 #pragma once
-// Builds the rigid lower-limb model of a 50th-percentile male into a Model: pelvis, upper-body mass,
-// and per leg femur (3 pieces), patella, tibia/fibula (3 pieces), foot; knees held by ligament
-// bundles and condylar contact, hips and ankles by articular bushings and capsules.
+// Builds the rigid lower-limb model of a 50th-percentile male into a Model: pelvis, upper-body
+// mass, and per leg femur (3 pieces), patella, tibia/fibula (3 pieces), foot; knees held by
+// ligament bundles and condylar contact, hips and ankles by articular bushings and capsules.
 // Sources are given where each number is set (LowerLimb.cpp) and summarised in docs/model.md.
 #include <map>
 #include <string>
@@ -30,7 +30,7 @@ struct LowerLimbOptions {
   double bodyMass = 77.0;  // kg
   double stature = 1.75;   // m
   bool right = true, left = true, pelvis = true, upperBody = true;
-  Vec3 p_WPelvis = Vec3::Zero();       // pelvis frame origin (also when the pelvis body is absent)
+  Vec3 p_WPelvis = Vec3::Zero();  // pelvis frame origin (also when the pelvis body is absent)
   Mat3 R_WPelvis = Mat3::Identity();
   LegPosture rightPosture, leftPosture;
   std::array<double, 2> boneCuts{0.2, 0.8};  // long-bone piece boundaries, fractions of length

@@ -14,7 +14,8 @@ class PaddedContact final : public ForceElement {
  public:
   PaddedContact(std::string name, CollisionShape a, std::vector<CollisionShape> b, ContactLaw law);
 
-  // History per pair: [peak deflection, last force, last deflection]; then [total force, max deflection].
+  // History per pair: [peak deflection, last force, last deflection]; then [total force, max
+  // deflection].
   int historySize() const override { return 3 * static_cast<int>(b_.size()) + 2; }
   EnergyReport apply(RigidSystem& sys, double* history, const StepContext& ctx) const override;
   void listChannels(std::vector<ChannelSpec>& out) const override;

@@ -1,9 +1,8 @@
 #include "rigid/SegmentInertia.h"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/LU>
 
 #include "core/Error.h"
 
@@ -37,8 +36,10 @@ std::vector<PieceMass> splitSegment(const SegmentMass& s, const std::vector<doub
     return sum;
   };
   for (double x = 0.0; x <= L * 1.000001; x += L / 20)
-    LEGSIM_ASSERT(coef[0] + coef[1] * x + coef[2] * x * x > 0.0, "negative density in segment split");
-  const double radialX = (s.inertia.x() - axialI) / s.mass, radialZ = (s.inertia.z() - axialI) / s.mass;
+    LEGSIM_ASSERT(coef[0] + coef[1] * x + coef[2] * x * x > 0.0,
+                  "negative density in segment split");
+  const double radialX = (s.inertia.x() - axialI) / s.mass,
+               radialZ = (s.inertia.z() - axialI) / s.mass;
   const double radialY = s.inertia.y() / s.mass;
 
   std::vector<double> edges{0.0};
@@ -50,7 +51,8 @@ std::vector<PieceMass> splitSegment(const SegmentMass& s, const std::vector<doub
     double mass = moment(0, hi) - moment(0, lo);
     double com = (moment(1, hi) - moment(1, lo)) / mass;
     double rodI = (moment(2, hi) - moment(2, lo)) - mass * com * com;
-    pieces.push_back({mass, com, Vec3(rodI + mass * radialX, mass * radialY, rodI + mass * radialZ)});
+    pieces.push_back(
+        {mass, com, Vec3(rodI + mass * radialX, mass * radialY, rodI + mass * radialZ)});
   }
   return pieces;
 }

@@ -1,6 +1,7 @@
 #pragma once
-// Segment inertial parameters from de Leva 1996 (J Biomech 29:1223, male, Table 4), scaled to a body
-// mass and stature, and the split of a long-bone segment into proximal, shaft and distal pieces.
+// Segment inertial parameters from de Leva 1996 (J Biomech 29:1223, male, Table 4), scaled to a
+// body mass and stature, and the split of a long-bone segment into proximal, shaft and distal
+// pieces.
 #include <array>
 #include <vector>
 
@@ -28,7 +29,7 @@ struct SegmentMass {
   double mass;    // kg
   double length;  // m
   double com;     // m from the proximal end along the long axis
-  Vec3 inertia;   // principal moments about the CoM: (about x, about y = long axis, about z), kg m^2
+  Vec3 inertia;  // principal moments about the CoM: (about x, about y = long axis, about z), kg m^2
 };
 
 SegmentMass scaleSegment(const DeLevaSegment& s, double bodyMass, double stature);

@@ -23,7 +23,8 @@ TEST(RigidAnalytic, FreeFallMatchesClosedForm) {
   m.gravity = Vec3(0, -9.81, 0);
   m.timeStep = 1e-4;
   m.endTime = 0.5;
-  m.bodies.push_back({"ball", ball(2.0, 0.05), Vec3(0, 10, 0), Mat3::Identity(), Vec3(1.0, 2.0, 0)});
+  m.bodies.push_back(
+      {"ball", ball(2.0, 0.05), Vec3(0, 10, 0), Mat3::Identity(), Vec3(1.0, 2.0, 0)});
   Simulation sim(m);
   sim.run();
   double t = sim.time();
@@ -52,7 +53,8 @@ TEST(RigidAnalytic, SmallPendulumPeriod) {
   sim.run();
   Vec3 p = sim.system().comPosition(0);
   double theta = std::atan2(p.x(), -p.y());
-  // After one period the bob is back at theta0 (finite-amplitude correction ~ theta0^2/16 = 0.016 %).
+  // After one period the bob is back at theta0 (finite-amplitude correction ~ theta0^2/16 = 0.016
+  // %).
   EXPECT_NEAR(theta, theta0, 0.002 * theta0 + 2e-4);
 }
 
@@ -61,8 +63,10 @@ TEST(RigidAnalytic, MomentumConservedWithInternalForces) {
   m.gravity = Vec3::Zero();
   m.timeStep = 1e-4;
   m.endTime = 0.2;
-  m.bodies.push_back({"a", ball(1.0, 0.05), Vec3(0, 0, 0), Mat3::Identity(), Vec3(1, 0, 0), Vec3(0, 0, 3)});
-  m.bodies.push_back({"b", ball(3.0, 0.05), Vec3(0.12, 0.01, 0), Mat3::Identity(), Vec3(-1, 0.5, 0)});
+  m.bodies.push_back(
+      {"a", ball(1.0, 0.05), Vec3(0, 0, 0), Mat3::Identity(), Vec3(1, 0, 0), Vec3(0, 0, 3)});
+  m.bodies.push_back(
+      {"b", ball(3.0, 0.05), Vec3(0.12, 0.01, 0), Mat3::Identity(), Vec3(-1, 0.5, 0)});
   // Undamped: a damper between two separated points is not a central force, so only the spring
   // conserves angular momentum (the damped case is checked for linear momentum and energy below).
   BushingParams p{0, 1, Vec3(0.06, 0, 0), Vec3(-0.05, 0, 0), 5e4, 0.0};
@@ -83,7 +87,8 @@ TEST(RigidAnalytic, DampedSpringBalancesEnergyAndLinearMomentum) {
   m.timeStep = 1e-4;
   m.endTime = 0.2;
   m.bodies.push_back({"a", ball(1.0, 0.05), Vec3(0, 0, 0), Mat3::Identity(), Vec3(1, 0, 0)});
-  m.bodies.push_back({"b", ball(3.0, 0.05), Vec3(0.12, 0.01, 0), Mat3::Identity(), Vec3(-1, 0.5, 0)});
+  m.bodies.push_back(
+      {"b", ball(3.0, 0.05), Vec3(0.12, 0.01, 0), Mat3::Identity(), Vec3(-1, 0.5, 0)});
   BushingParams p{0, 1, Vec3(0.06, 0, 0), Vec3(-0.05, 0, 0), 5e4, 20.0};
   m.elements.push_back(std::make_unique<ArticularBushing>("spring", p));
   Simulation sim(m);

@@ -1,0 +1,38 @@
+// FCL contact geometry as legsim uses it: which way the normal points and how deep a contact is.
+#include <gtest/gtest.h>
+
+#include "rigid/CollisionShape.h"
+
+using namespace legsim;
+
+namespace {
+BodyInertia unit() {
+  BodyInertia b;
+  b.mass = 1.0;
+  b.I_Com = Mat3::Identity() * 1e-3;
+  return b;
+}
+}  // namespace
+
+TEST(Collision, SphereSinkingIntoBoxGivesDepthAndNormalFromAToB) {
+  RigidSystem sys(Vec3::Zero());
+  int ball = sys.addBody("ball", unit(), Vec3(0, 0.025 - 0.002, 0), Mat3::Identity());  // 2 mm deep
+  CollisionShape sphere = makeSphere("sphere", ball, Vec3::Zero(), 0.025);
+  CollisionShape box =
+      makeBox("box", kGround, Vec3(0, -0.01, 0), Mat3::Identity(), Vec3(0.06, 0.02, 0.09));
+  ContactPoint c;
+  ASSERT_EQ(collideShapes(sys, sphere, box, &c, 1), 1);
+  EXPECT_NEAR(c.depth, 0.002, 1e-4);
+  EXPECT_NEAR(c.n_W.y(), -1.0, 1e-3);  // from the sphere (a, above) toward the box (b, below)
+  ASSERT_EQ(collideShapes(sys, box, sphere, &c, 1), 1);
+  EXPECT_NEAR(c.n_W.y(), 1.0, 1e-3);
+}
+
+TEST(Collision, SeparatedShapesGiveNoContact) {
+  RigidSystem sys(Vec3::Zero());
+  int ball = sys.addBody("ball", unit(), Vec3(0, 0.03, 0), Mat3::Identity());
+  CollisionShape sphere = makeSphere("sphere", ball, Vec3::Zero(), 0.025);
+  CollisionShape ground = makeHalfSpace("ground", kGround, Vec3::UnitY(), 0.0);
+  ContactPoint c;
+  EXPECT_EQ(collideShapes(sys, sphere, ground, &c, 1), 0);
+}
