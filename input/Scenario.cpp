@@ -204,7 +204,7 @@ void readSurfaces(const TomlReader& root, Model& m, LowerLimbShapes& shapes) {
     double k = t.quantity("stiffness", dim::stiffness, 2e5);
     double c = t.quantity("damping", dim::damping, 2e3);
     if (k <= 0) t.fail("stiffness", "must be positive");
-    CollisionShape plane = makeHalfSpace(name, kGround, -n, -offset);
+    CollisionShape plane = makeHalfSpace(name, kGround, n, offset);  // solid where n.x < offset
     for (const auto& sole : shapes.soles)
       m.frictionContacts.push_back({sole.name + "-" + name, sole, plane, mu, k, c});
   };

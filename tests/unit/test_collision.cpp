@@ -36,3 +36,16 @@ TEST(Collision, SeparatedShapesGiveNoContact) {
   ContactPoint c;
   EXPECT_EQ(collideShapes(sys, sphere, ground, &c, 1), 0);
 }
+
+// FCL's half-space {x : n.x < d} is the solid side; a ground with normal +y and d = 0 is y < 0.
+TEST(Collision, SphereOnGroundHalfSpaceGivesDepthAndNormalFromAToB) {
+  RigidSystem sys(Vec3::Zero());
+  int ball = sys.addBody("ball", unit(), Vec3(0, 0.025 - 0.002, 0), Mat3::Identity());  // 2 mm deep
+  CollisionShape sphere = makeSphere("sphere", ball, Vec3::Zero(), 0.025);
+  CollisionShape ground = makeHalfSpace("ground", kGround, Vec3::UnitY(), 0.0);
+  ContactPoint c;
+  ASSERT_EQ(collideShapes(sys, sphere, ground, &c, 1), 1);
+  EXPECT_NEAR(c.depth, 0.002, 1e-6);
+  EXPECT_NEAR(c.n_W.y(), -1.0, 1e-9);  // from the sphere (a, above) into the ground (b, below)
+  EXPECT_NEAR(c.p_W.y(), -0.001, 1e-3);
+}
