@@ -75,6 +75,7 @@ ContactLaw readPadLaw(const TomlReader& f) {
   law.force = f.list("force", dim::force);
   law.unloadStiffness = f.quantity("unload_stiffness", dim::stiffness, 0.0);
   law.damping = f.quantity("damping", dim::damping, 0.0);
+  law.dampingDepth = f.quantity("damping_depth", dim::length, 2e-3);
   if (std::string err = law.validate(); !err.empty()) f.fail("force", err);
   return law;
 }
@@ -238,7 +239,7 @@ void readImpactors(const TomlReader& root, Model& m, const LowerLimbShapes& shap
     std::string name = t.string("name", "impactor");
     double mass = t.quantity("mass", dim::mass);
     if (mass <= 0) t.fail("mass", "must be positive, e.g. \"6.25 kg\"");
-    std::string shape = t.choice("shape", {"cylinder", "box", "sphere"}, "cylinder");
+    std::string shape = t.choice("shape", {"capsule", "box", "sphere"}, "capsule");
     Vec3 dir = t.vector("direction", dim::none);
     if (dir.norm() < 1e-9) t.fail("direction", "must not be zero");
     dir.normalize();
@@ -248,11 +249,16 @@ void readImpactors(const TomlReader& root, Model& m, const LowerLimbShapes& shap
     b.inertia.mass = mass;
     CollisionShape s;
     int index = static_cast<int>(m.bodies.size());
-    if (shape == "cylinder") {
+    if (shape == "capsule") {
+      // A cylindrical face with rounded ends; `length` is the straight part. Inertia: a solid
+      // cylinder of that length (the impactor's rotation hardly matters; its mass does).
       double r = t.quantity("radius", dim::length), len = t.quantity("length", dim::length);
-      Vec3 axis = t.vector("axis", dim::none).normalized();
+      if (r <= 0 || len < 0) t.fail("radius", "radius must be positive and length >= 0");
+      Vec3 axis = t.vector("axis", dim::none);
+      if (axis.norm() < 1e-9) t.fail("axis", "must not be zero");
+      axis.normalize();
       Mat3 R = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), axis).toRotationMatrix();
-      s = makeCylinder(name + ".face", index, Vec3::Zero(), R, r, len);
+      s = makeCapsule(name + ".face", index, -0.5 * len * axis, 0.5 * len * axis, r);
       Vec3 I(mass * (3 * r * r + len * len) / 12, mass * (3 * r * r + len * len) / 12,
              mass * r * r / 2);
       b.inertia.I_Com = R * Mat3(I.asDiagonal()) * R.transpose();

@@ -8,6 +8,7 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
 
+#include <algorithm>
 #include <limits>
 
 namespace legsim {
@@ -66,10 +67,81 @@ CollisionShape makeHalfSpace(std::string name, int body, const Vec3& n, double o
   return s;
 }
 
+namespace {
+
+// A sphere or capsule as a segment swept by a ball: the segment's ends in the world, the radius.
+struct SweptBall {
+  Vec3 p, q;
+  double radius;
+};
+
+bool isSweptBall(const CollisionShape& s) {
+  return s.kind == CollisionShape::Kind::Sphere || s.kind == CollisionShape::Kind::Capsule;
+}
+
+SweptBall sweptBall(const RigidSystem& sys, const CollisionShape& s, const Vec3& centre) {
+  if (s.kind == CollisionShape::Kind::Sphere)
+    return {centre, centre, static_cast<const fcl::Sphered&>(*s.geometry).radius};
+  const auto& c = static_cast<const fcl::Capsuled&>(*s.geometry);
+  Vec3 half = sys.R_WB(s.body) * s.R_BS * Vec3(0, 0, 0.5 * c.lz);
+  return {centre - half, centre + half, c.radius};
+}
+
+// Closest points of segments [p1, q1] and [p2, q2] (Ericson 2005, Real-Time Collision Detection,
+// section 5.1.9): parameters s, t in [0, 1].
+void closestOnSegments(const SweptBall& A, const SweptBall& B, Vec3& c1, Vec3& c2) {
+  constexpr double kEps = 1e-12;
+  Vec3 d1 = A.q - A.p, d2 = B.q - B.p, r = A.p - B.p;
+  double a = d1.dot(d1), e = d2.dot(d2), f = d2.dot(r), s = 0.0, t = 0.0;
+  if (a <= kEps && e <= kEps) {
+    // both points
+  } else if (a <= kEps) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    double c = d1.dot(r);
+    if (e <= kEps) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      double b = d1.dot(d2), denom = a * e - b * b;
+      s = denom > kEps ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0.0) {
+        t = 0.0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1.0) {
+        t = 1.0;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  c1 = A.p + d1 * s;
+  c2 = B.p + d2 * t;
+}
+
+// Sphere and capsule pairs in closed form. FCL sends capsule-capsule and cylinder pairs through
+// GJK/EPA (libccd), whose depth is not consistent with its normal from step to step: a 6.25 kg
+// impactor at 20 km/h then gained 20 J of 98 J. Here depth = r_a + r_b - distance of the axes,
+// the normal is the axis-to-axis direction (the gradient of the depth), so the contact force
+// derives from a potential.
+int collideSweptBalls(const SweptBall& A, const SweptBall& B, ContactPoint* out) {
+  Vec3 c1, c2;
+  closestOnSegments(A, B, c1, c2);
+  Vec3 d = c2 - c1;
+  double dist = d.norm(), depth = A.radius + B.radius - dist;
+  if (depth <= 0.0) return 0;
+  Vec3 n = dist > 1e-12 ? Vec3(d / dist) : Vec3::UnitY();  // coincident axes: any direction
+  out[0] = {c1 + n * (A.radius - 0.5 * depth), n, depth};
+  return 1;
+}
+
+}  // namespace
+
 int collideShapes(const RigidSystem& sys, const CollisionShape& a, const CollisionShape& b,
                   ContactPoint* out, int maxContacts) {
   Vec3 ca = sys.pointWorld(a.body, a.p_BS), cb = sys.pointWorld(b.body, b.p_BS);
   if ((ca - cb).norm() > a.boundingRadius + b.boundingRadius) return 0;  // cheap broad phase
+  if (isSweptBall(a) && isSweptBall(b) && maxContacts >= 1)
+    return collideSweptBalls(sweptBall(sys, a, ca), sweptBall(sys, b, cb), out);
   Mat3 Ra = sys.R_WB(a.body) * a.R_BS, Rb = sys.R_WB(b.body) * b.R_BS;
   fcl::CollisionObjectd oa(a.geometry, Ra, ca), ob(b.geometry, Rb, cb);
   fcl::CollisionRequestd request(static_cast<size_t>(maxContacts), true);

@@ -28,6 +28,7 @@ double ContactLaw::loadEnergy(double d) const {
 
 std::string ContactLaw::validate() const {
   if (damping < 0.0) return "damping must be >= 0";
+  if (dampingDepth < 0.0) return "damping depth must be >= 0";
   if (unloadStiffness < 0.0) return "unloading stiffness must be >= 0";
   if (kind == Kind::Power) {
     if (stiffness <= 0.0) return "stiffness must be > 0";
@@ -64,7 +65,8 @@ ContactResponse evaluateContact(const ContactLaw& law, double d, double ddot, do
     elastic = law.loadForce(d);
     r.stored = law.loadEnergy(d);
   }
-  double total = d > 0.0 ? std::max(0.0, elastic + law.damping * ddot) : 0.0;
+  double ramp = law.dampingDepth > 0.0 ? std::min(1.0, d / law.dampingDepth) : 1.0;
+  double total = d > 0.0 ? std::max(0.0, elastic + ramp * law.damping * ddot) : 0.0;
   r.force = total;
   r.dissipationPower = (total - elastic) * ddot;  // >= 0: viscous, or the cut-off at zero force
   return r;

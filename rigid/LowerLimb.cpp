@@ -69,6 +69,7 @@ ContactLaw cartilageLaw(double radius) {
   law.exponent = 2.0;
   law.stiffness = kPi * 10e6 * radius / 4e-3;
   law.damping = 300.0;  // N*s/m, about 10 % of critical for a 3 kg segment on the knee contact
+  law.dampingDepth = 0.1e-3;  // full damping at 0.1 mm, a small part of the ~0.5 mm working depth
   return law;
 }
 
@@ -250,13 +251,22 @@ class LegBuilder {
     CollisionShape plateauBox =
         makeBox(s_.prefix + "tibial_plateau", tibia_[0], Vec3(0, plateau - 0.01 * s, 0),
                 Mat3::Identity(), Vec3(0.06, 0.02, 0.09) * s);
+    // The intercondylar eminence (tibial spines, about 8 mm above the plateau between the
+    // condyles) is the bony stop against medial-lateral shear: a 5 mm capsule along the AP axis,
+    // 1 mm clear of both condyles at the reference pose, so shear makes a condyle ride up its
+    // flank.
+    double re = 0.005 * s;
+    Vec3 spines(0, plateau + 0.003 * s, 0);
+    CollisionShape eminence =
+        makeCapsule(s_.prefix + "tibial_eminence", tibia_[0], spines - Vec3(0.01 * s, 0, 0),
+                    spines + Vec3(0.01 * s, 0, 0), re);
     for (double side : {-1.0, 1.0}) {
       std::string which = side * s_.z > 0 ? "lateral" : "medial";
       CollisionShape condyle = makeSphere(s_.prefix + which + "_condyle", femur_[2],
                                           knee_F_ + Vec3(0, plateau + R, side * 0.022 * s), R);
       m_.elements.push_back(
           std::make_unique<PaddedContact>(s_.prefix + "knee." + which + "_condyle", condyle,
-                                          std::vector{plateauBox}, cartilageLaw(R)));
+                                          std::vector{plateauBox, eminence}, cartilageLaw(R)));
     }
     double r = 0.015 * s;
     Vec3 facet = Vec3(-0.005 * s, 0, 0);

@@ -49,3 +49,21 @@ TEST(Collision, SphereOnGroundHalfSpaceGivesDepthAndNormalFromAToB) {
   EXPECT_NEAR(c.n_W.y(), -1.0, 1e-9);  // from the sphere (a, above) into the ground (b, below)
   EXPECT_NEAR(c.p_W.y(), -0.001, 1e-3);
 }
+
+// Crossed capsules (an impactor face across a leg): closed-form depth and the axis-to-axis normal.
+TEST(Collision, CrossedCapsulesGiveAxisToAxisDepthAndNormal) {
+  RigidSystem sys(Vec3::Zero());
+  int leg = sys.addBody("leg", unit(), Vec3::Zero(), Mat3::Identity());
+  int face = sys.addBody("face", unit(), Vec3(0, 0.02, 0.10), Mat3::Identity());
+  CollisionShape shank = makeCapsule("shank", leg, Vec3(0, -0.2, 0), Vec3(0, 0.2, 0), 0.057);
+  CollisionShape pad = makeCapsule("pad", face, Vec3(-0.15, 0, 0), Vec3(0.15, 0, 0), 0.05);
+  ContactPoint c;
+  ASSERT_EQ(collideShapes(sys, pad, shank, &c, 1), 1);
+  EXPECT_NEAR(c.depth, 0.107 - 0.10, 1e-12);
+  EXPECT_NEAR(c.n_W.z(), -1.0, 1e-12);                  // from the pad (a) toward the shank (b)
+  EXPECT_NEAR(c.p_W.z(), 0.10 - 0.05 + 0.0035, 1e-12);  // the middle of the overlap
+  EXPECT_NEAR(c.p_W.y(), 0.02, 1e-12);                  // at the pad's height on the shank
+  // Moved clear: no contact.
+  sys.setPose(face, Vec3(0, 0.02, 0.108), Mat3::Identity());
+  EXPECT_EQ(collideShapes(sys, pad, shank, &c, 1), 0);
+}

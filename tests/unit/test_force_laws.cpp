@@ -45,6 +45,24 @@ TEST(ContactLaw, PowerLawAndHysteresisEnergy) {
   EXPECT_NE(bad.validate(), "");
 }
 
+TEST(ContactLaw, DampingRampsInOverTheDampingDepth) {
+  ContactLaw law;
+  law.kind = ContactLaw::Kind::Power;
+  law.stiffness = 1e5;
+  law.damping = 200.0;
+  law.dampingDepth = 2e-3;
+  double dMax = 0.0;
+  const double v = 7.0;  // a 25 km/h impactor touching
+  // At first touch the viscous force is zero (no jump of c v), half at half the depth, full beyond.
+  EXPECT_NEAR(evaluateContact(law, 1e-9, v, dMax).force, 0.0, 1e-3);
+  EXPECT_NEAR(evaluateContact(law, 1e-3, v, dMax).force, 1e5 * 1e-3 + 0.5 * 200.0 * v, 1e-9);
+  EXPECT_NEAR(evaluateContact(law, 4e-3, v, dMax).force, 1e5 * 4e-3 + 200.0 * v, 1e-9);
+  // The viscous part dissipates: power = (F - F_elastic) * rate >= 0.
+  EXPECT_NEAR(evaluateContact(law, 1e-3, v, dMax).dissipationPower, 0.5 * 200.0 * v * v, 1e-9);
+  law.dampingDepth = -1.0;
+  EXPECT_FALSE(law.validate().empty());
+}
+
 TEST(JointCapsule, CardanRoundTripAndLimitTorque) {
   Vec3 q(0.3, -0.2, 0.5);
   Vec3 back = cardanZXY(rotationZXY(q));
