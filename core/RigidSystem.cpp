@@ -117,6 +117,8 @@ void RigidSystem::setKinematic(int b, bool kinematic) {
     dBodySetDynamic(bodies_[b].id);
 }
 
+void RigidSystem::setGravity(int b, bool on) { dBodySetGravityMode(bodies_[b].id, on ? 1 : 0); }
+
 void RigidSystem::addForceAtPoint(int b, const Vec3& f, const Vec3& p) {
   if (b == kGround) return;
   dBodyAddForceAtPos(bodies_[b].id, f.x(), f.y(), f.z(), p.x(), p.y(), p.z());
@@ -142,7 +144,7 @@ double RigidSystem::kineticEnergy() const {
 double RigidSystem::gravityPotential() const {
   double e = 0.0;
   for (int b = 0; b < bodyCount(); ++b) {
-    if (dBodyIsKinematic(bodies_[b].id)) continue;
+    if (dBodyIsKinematic(bodies_[b].id) || !dBodyGetGravityMode(bodies_[b].id)) continue;
     e -= bodies_[b].inertia.mass * gravity_.dot(comPosition(b));
   }
   return e;

@@ -58,6 +58,7 @@ class RigidSystem {
   void setPose(int b, const Vec3& p_WB, const Mat3& R_WB);
   void setVelocity(int b, const Vec3& v_WCom, const Vec3& w_WB);
   void setKinematic(int b, bool kinematic);  // moves with its set velocity, unaffected by forces
+  void setGravity(int b, bool on);           // whether gravity acts on the body (default on)
 
   // Forces: added for the coming step; ODE clears them after each step. No-ops on kGround.
   void addForceAtPoint(int b, const Vec3& f_W, const Vec3& p_WQ);

@@ -19,6 +19,7 @@ std::unique_ptr<RigidSystem> makeInitialSystem(const Model& model) {
     int i = sys->addBody(b.name, b.inertia, b.p_WB, b.R_WB);
     sys->setVelocity(i, b.v_WCom, b.w_WB);
     if (b.kinematic) sys->setKinematic(i, true);
+    if (!b.gravity) sys->setGravity(i, false);
   }
   return sys;
 }

@@ -275,6 +275,9 @@ void readImpactors(const TomlReader& root, Model& m, const LowerLimbShapes& shap
     }
     b.v_WCom = speed * dir;
     b.kinematic = t.boolean("prescribed", false);
+    // Test impactors are guided or launched for a few milliseconds of contact; over a 150 ms run
+    // gravity would drop a free one 11 cm down the leg. Set gravity = true for a free-flight body.
+    b.gravity = t.boolean("gravity", false);
     int aimBody = bodyIndex(m, t, "aim_body");
     const BodySpec& ab = m.bodies[aimBody];
     Vec3 aim = ab.p_WB + ab.R_WB * t.vector("aim_point", dim::length, Vec3::Zero());

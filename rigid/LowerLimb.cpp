@@ -47,17 +47,28 @@ const Vec3 kToeTip(0.190, -0.044, 0.009);  // MTP joint (0.1300, -0.0440, 0.0090
 // Patella mass, Rajagopal 2016 (0.0862 kg in a 75.34 kg model), scaled with body mass.
 constexpr double kPatellaMassFraction = 0.0862 / 75.34;
 
-// Default failure strains of the knee ligaments (relative to the slack length), docs/model.md:
-// ACL: Woo 1991, 2160 N ultimate load at 242 N/mm -> 8.9 mm over the 31 mm ACL (Harner 1999);
-// PCL: taken equal to the ACL (Kennedy 1976: PCL at least as strong as the ACL);
-// MCL: Wilson 2012, 799 N at 63 N/mm -> 12.7 mm over the 87.5 mm MCL;
-// LCL: Wilson 2012, 392 N at a stiffness like the MCL's -> 6.2 mm over the 61.3 mm LCL (LaPrade
-// 2003).
-double defaultFailureStrain(const std::string& ligament) {
-  if (ligament == "ACL" || ligament == "PCL") return 8.9 / 31.0;
-  if (ligament == "MCL") return 12.7 / 87.5;
-  if (ligament == "LCL") return 6.2 / 61.3;
-  return 1e9;  // capsule, PFL, patellar tendon, patellofemoral ligaments: no failure modelled
+// Failure loads of the knee ligaments (tension to failure of the whole ligament), N:
+// ACL: Woo 1991, 2160 N (young specimens, tibia-ACL-femur along the ligament axis);
+// PCL: taken equal to the ACL (Kennedy 1976: the PCL is at least as strong as the ACL);
+// MCL: Wilson 2012, 799 N; LCL: Wilson 2012, 392 N.
+// The other structures (capsule, PFL, patellar tendon, patellofemoral ligaments) do not fail here.
+double failureLoad(const std::string& ligament) {
+  if (ligament == "ACL" || ligament == "PCL") return 2160.0;
+  if (ligament == "MCL") return 799.0;
+  if (ligament == "LCL") return 392.0;
+  return 0.0;
+}
+
+// The fibre failure strain at which the ligament, stretched uniformly, carries its failure load
+// with the Lenhart stiffnesses: F = sum(k_i) (e_f - e_t / 2) in the linear region. Taking the
+// strain from the load keeps the failure consistent with the model's own stiffness (a measured
+// elongation at failure belongs to another specimen's stiffness and reference length).
+double defaultFailureStrain(const std::string& ligament,
+                            const std::vector<LigamentFibreParams>& fibres) {
+  double load = failureLoad(ligament), k = 0.0;
+  if (load <= 0.0) return 1e9;
+  for (const auto& f : fibres) k += f.stiffness;
+  return load / k + 0.5 * fibres.front().transitionStrain;
 }
 
 // Cartilage contact: elastic foundation of a sphere of radius R on a layer of thickness h and
@@ -230,16 +241,19 @@ class LegBuilder {
       f.name = c[1];
       f.stiffness = std::stod(c[2]) * ov.stiffnessScale;
       f.slackLength = std::stod(c[3]) * sKnee_;
-      f.failureStrain = ov.failureStrain > 0 ? ov.failureStrain : defaultFailureStrain(lig);
+      f.failureStrain = ov.failureStrain;  // < 0: the default, set below once the group is read
       f.path =
           FibrePath({kneePoint(c[4], Vec3(std::stod(c[5]), std::stod(c[6]), std::stod(c[7]))),
                      kneePoint(c[8], Vec3(std::stod(c[9]), std::stod(c[10]), std::stod(c[11])))});
       if (!groups.count(lig)) order.push_back(lig);
       groups[lig].push_back(std::move(f));
     }
-    for (const auto& lig : order)
+    for (const auto& lig : order) {
+      for (auto& f : groups[lig])
+        if (f.failureStrain <= 0.0) f.failureStrain = defaultFailureStrain(lig, groups[lig]);
       m_.elements.push_back(
           std::make_unique<Ligament>(s_.prefix + lig, std::move(groups[lig]), o_.failureRampSteps));
+    }
   }
 
   void addKneeContacts() {

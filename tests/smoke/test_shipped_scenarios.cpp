@@ -1,0 +1,74 @@
+// Every shipped scenario runs to its end time without diverging, keeps its energy balance, and
+// produces its headline channels; the CLI writes its three outputs and fails with a message and a
+// non-zero code on bad input.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "support/ScenarioRun.h"
+
+using namespace legsim;
+using legsim::testing::ScenarioRun;
+
+namespace {
+
+std::vector<std::string> shippedNames() {
+  std::vector<std::string> names;
+  for (const auto& s : builtinScenarios()) names.push_back(s.name);
+  return names;
+}
+
+class ShippedScenario : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedScenario, RunsToTheEndWithItsEnergyBalanced) {
+  ScenarioRun run(GetParam());
+  ASSERT_NO_THROW(run.run());
+  EXPECT_NEAR(run.sim().time(), run.model().endTime, 0.5 * run.model().timeStep);
+  // Measured: at most 0.9 % of the energy scale (Kajzer 40 km/h cases); 2 % leaves room for
+  // platform round-off in contact switching while still catching an element that creates energy.
+  EXPECT_LT(std::abs(run.sim().energy().error()), 0.02 * run.sim().energyScale());
+  // The impactor struck: its force rose above 500 N (the gentlest case peaks at 1.4 kN).
+  EXPECT_GT(run.peak("impactor.force").maxValue, 500.0);
+  for (const auto& h : run.model().headlines) EXPECT_GE(run.sim().recorder().find(h.channel), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(All, ShippedScenario, ::testing::ValuesIn(shippedNames()),
+                         [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
+
+TEST(ShippedScenarios, IncludeTheIssueCases) {
+  auto names = shippedNames();
+  for (const char* n :
+       {"kajzer_shear_20kmh", "kajzer_shear_40kmh", "kajzer_bending_20kmh", "kajzer_bending_40kmh",
+        "pedestrian_below_knee_passive", "pedestrian_at_ankle_passive"})
+    EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
+}
+
+int runCli(const std::string& args) {
+  return WEXITSTATUS(std::system((std::string(LEGSIM_BINARY) + " " + args).c_str()));
+}
+
+TEST(Cli, RunWritesChannelsSummaryAndLog) {
+  auto dir = std::filesystem::temp_directory_path() / "legsim_cli_smoke";
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(runCli("run kajzer_bending_20kmh --quiet --set 'simulation.end_time=\"10 ms\"' --out " +
+                   dir.string() + " > /dev/null"),
+            0);
+  for (const char* f : {"channels.csv", "summary.json", "run.log"})
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  std::ifstream csv(dir / "channels.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("time [s],", 0), 0u) << header;
+  EXPECT_NE(header.find("impactor.force [N]"), std::string::npos);
+}
+
+TEST(Cli, BadInputGivesExitCodeTwo) {
+  EXPECT_EQ(
+      runCli("run kajzer_bending_20kmh --set simulation.no_such_key=1 --out /tmp/x 2>/dev/null"),
+      2);
+  EXPECT_EQ(runCli("run no_such_scenario 2>/dev/null"), 2);
+}
+
+}  // namespace
