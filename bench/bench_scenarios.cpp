@@ -21,6 +21,10 @@ void runCase(benchmark::State& state, const char* scenario) {
 
 void BM_PedestrianBelowKnee(benchmark::State& s) { runCase(s, "pedestrian_below_knee_passive"); }
 BENCHMARK(BM_PedestrianBelowKnee)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+void BM_PedestrianAtAnkle(benchmark::State& s) { runCase(s, "pedestrian_at_ankle_passive"); }
+BENCHMARK(BM_PedestrianAtAnkle)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+void BM_KajzerShear20(benchmark::State& s) { runCase(s, "kajzer_shear_20kmh"); }
+BENCHMARK(BM_KajzerShear20)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_ModelBuild(benchmark::State& state) {
   for (auto _ : state)

@@ -134,6 +134,72 @@ int collideSweptBalls(const SweptBall& A, const SweptBall& B, ContactPoint* out)
   return 1;
 }
 
+// A box on a body: its centre, axes (columns) and half sizes in the world.
+struct WorldBox {
+  Vec3 centre;
+  Mat3 axes;
+  Vec3 half;
+};
+
+// Closest point of the box to x, and whether x is inside (then the nearest face's point).
+Vec3 closestOnBox(const WorldBox& b, const Vec3& x, bool& inside, Vec3& faceNormal) {
+  Vec3 local = b.axes.transpose() * (x - b.centre);
+  Vec3 clamped = local.cwiseMax(-b.half).cwiseMin(b.half);
+  inside = (clamped - local).squaredNorm() == 0.0;
+  if (inside) {  // project onto the nearest face
+    Vec3 gap = b.half - local.cwiseAbs();
+    int k = 0;
+    gap.minCoeff(&k);
+    double sign = local[k] >= 0.0 ? 1.0 : -1.0;
+    clamped[k] = sign * b.half[k];
+    faceNormal = b.axes.col(k) * sign;
+  }
+  return b.centre + b.axes * clamped;
+}
+
+// Sphere or capsule against a box in closed form: the distance from the box to a point of the
+// axis segment is convex along the segment, so a golden-section search finds the closest point
+// (60 iterations: 1e-12 of the segment). Depth = r - distance (r + distance when the axis has
+// entered the box), normal from the box point to the axis point: the gradient of the depth, so the
+// contact force derives from a potential (FCL's GJK/EPA for box-capsule was not: 2.5 % of the
+// stored energy per load cycle, tests/unit/test_element_energy.cpp).
+int collideBallWithBox(const SweptBall& A, const WorldBox& B, bool ballIsA, ContactPoint* out) {
+  auto distance = [&](double s) {
+    bool inside;
+    Vec3 n;
+    Vec3 x = A.p + (A.q - A.p) * s;
+    double d = (x - closestOnBox(B, x, inside, n)).norm();
+    return inside ? -d : d;
+  };
+  double lo = 0.0, hi = 1.0;
+  if ((A.q - A.p).squaredNorm() > 0.0) {
+    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+    double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = distance(x1), f2 = distance(x2);
+    for (int i = 0; i < 60; ++i) {
+      if (f1 < f2) {
+        hi = x2, x2 = x1, f2 = f1, x1 = hi - g * (hi - lo), f1 = distance(x1);
+      } else {
+        lo = x1, x1 = x2, f1 = f2, x2 = lo + g * (hi - lo), f2 = distance(x2);
+      }
+    }
+  }
+  Vec3 x = A.p + (A.q - A.p) * (0.5 * (lo + hi)), faceNormal;
+  bool inside;
+  Vec3 onBox = closestOnBox(B, x, inside, faceNormal);
+  double d = (x - onBox).norm();
+  double depth = inside ? A.radius + d : A.radius - d;
+  if (depth <= 0.0) return 0;
+  Vec3 boxToBall = inside ? faceNormal : Vec3((x - onBox) / d);
+  Vec3 p = x - boxToBall * (A.radius - 0.5 * depth);  // the middle of the overlap
+  out[0] = {p, ballIsA ? Vec3(-boxToBall) : boxToBall, depth};
+  return 1;
+}
+
+WorldBox worldBox(const RigidSystem& sys, const CollisionShape& s, const Vec3& centre) {
+  const auto& box = static_cast<const fcl::Boxd&>(*s.geometry);
+  return {centre, sys.R_WB(s.body) * s.R_BS, 0.5 * box.side};
+}
+
 }  // namespace
 
 int collideShapes(const RigidSystem& sys, const CollisionShape& a, const CollisionShape& b,
@@ -142,6 +208,10 @@ int collideShapes(const RigidSystem& sys, const CollisionShape& a, const Collisi
   if ((ca - cb).norm() > a.boundingRadius + b.boundingRadius) return 0;  // cheap broad phase
   if (isSweptBall(a) && isSweptBall(b) && maxContacts >= 1)
     return collideSweptBalls(sweptBall(sys, a, ca), sweptBall(sys, b, cb), out);
+  if (isSweptBall(a) && b.kind == CollisionShape::Kind::Box && maxContacts >= 1)
+    return collideBallWithBox(sweptBall(sys, a, ca), worldBox(sys, b, cb), true, out);
+  if (a.kind == CollisionShape::Kind::Box && isSweptBall(b) && maxContacts >= 1)
+    return collideBallWithBox(sweptBall(sys, b, cb), worldBox(sys, a, ca), false, out);
   Mat3 Ra = sys.R_WB(a.body) * a.R_BS, Rb = sys.R_WB(b.body) * b.R_BS;
   fcl::CollisionObjectd oa(a.geometry, Ra, ca), ob(b.geometry, Rb, cb);
   fcl::CollisionRequestd request(static_cast<size_t>(maxContacts), true);
