@@ -76,7 +76,14 @@ int main(int argc, char** argv) {
                   "override a scenario key, e.g. --set impactors[0].speed=\"40 km/h\"");
   run->add_flag("--quiet", quiet, "no progress display");
   auto* list = app.add_subcommand("list", "list the built-in scenarios");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help prints and succeeds; a usage error is an input error (exit code 2), like bad
+    // scenarios.
+    int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
   try {
     if (list->parsed()) {
       for (const auto& s : legsim::builtinScenarios())

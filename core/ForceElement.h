@@ -30,7 +30,7 @@ struct EnergyReport {
 // Something that happened during a run, for summary.json (e.g. a ligament bundle failing).
 struct ElementEvent {
   std::string element;  // element name, e.g. "right.ACL"
-  std::string what;     // e.g. "bundle ACLam3 failed (strain 0.21)"
+  std::string what;     // e.g. "fibre ACLam3 failed"
   double time = 0.0;    // s
 };
 

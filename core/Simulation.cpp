@@ -52,6 +52,12 @@ Simulation::Simulation(const Model& model) : model_(model), sys_(makeInitialSyst
     channelOffset_.push_back(static_cast<int>(specs.size()));
     p->listChannels(specs);
   }
+  // Rig fixtures report the force they hold their body with (glue joints are load cells instead).
+  for (size_t i = 0; i < model_.fixtures.size(); ++i)
+    if (model_.fixtures[i].kind != FixtureSpec::Kind::Glue) {
+      reactionFixtures_.push_back(static_cast<int>(i));
+      specs.push_back({model_.fixtures[i].name + ".reaction_force", "N"});
+    }
   for (const auto& c : model_.frictionContacts) specs.push_back({c.name + ".normal_force", "N"});
   specs.push_back({"energy.kinetic", "J"});
   specs.push_back({"energy.stored", "J"});
@@ -61,10 +67,10 @@ Simulation::Simulation(const Model& model) : model_(model), sys_(makeInitialSyst
 
   // Initial energy: nothing dissipated, no work done yet.
   double stored = 0.0;
+  std::vector<double> copy = history_;
   {
     // Evaluate stored energy without applying forces to the bodies: apply, then clear the forces.
     StepContext ctx{0.0, model_.timeStep};
-    std::vector<double> copy = history_;
     for (size_t i = 0; i < model_.elements.size(); ++i)
       stored += model_.elements[i]->apply(*sys_, copy.data() + historyOffset_[i], ctx).stored;
     for (int b = 0; b < sys_->bodyCount(); ++b) {
@@ -77,7 +83,10 @@ Simulation::Simulation(const Model& model) : model_(model), sys_(makeInitialSyst
   energy_.stored = stored;
   energy_.initial = energy_.kinetic + energy_.gravity + stored;
   energyScale_ = energy_.kinetic + stored + 1.0;
+  // The t = 0 row shows the initial state: element channels from that evaluation's history.
+  std::swap(history_, copy);
   sampleChannels();
+  std::swap(history_, copy);
 }
 
 Simulation::~Simulation() {
@@ -126,6 +135,7 @@ void Simulation::createContactJoints() {
   contactJoints_.clear();
   contactFeedback_.clear();
   contactPair_.clear();
+  contactNormal_.clear();
   constexpr int kMax = 4;
   ContactPoint points[kMax];
   // Reserve so feedback addresses stay valid while ODE writes them.
@@ -154,6 +164,7 @@ void Simulation::createContactJoints() {
       dJointSetFeedback(j, &contactFeedback_.back());
       contactJoints_.push_back(j);
       contactPair_.push_back(static_cast<int>(i));
+      contactNormal_.push_back(n_W);
     }
   }
 }
@@ -170,6 +181,7 @@ void Simulation::step() {
     dissPower += r.dissipationPower;
     inputPower += r.inputPower;
   }
+  inputPower += prescribedBodyPower();
   for (int b = 0; b < sys_->bodyCount(); ++b)
     v0_[b] = sys_->comVelocity(b), w0_[b] = sys_->angularVelocity(b);
   // Stored energy of the state the forces were evaluated at (start of step): an O(h) lag that the
@@ -182,6 +194,24 @@ void Simulation::step() {
   accountEnergy(dissState, dissPower, inputPower);
   sampleChannels();
   recorder_.updatePeaks(time_);
+}
+
+double Simulation::prescribedBodyPower() {
+  // A prescribed body does not respond to the forces on it, so the elements' push on it is work
+  // that its motion puts into the system: P_in = -(F . v + T . w). ODE does not clear the force
+  // accumulators of kinematic bodies, so they are cleared here.
+  double p = 0.0;
+  for (int b = 0; b < sys_->bodyCount(); ++b) {
+    dBodyID id = sys_->odeBody(b);
+    if (!dBodyIsKinematic(id)) continue;
+    const dReal* f = dBodyGetForce(id);
+    const dReal* t = dBodyGetTorque(id);
+    p -= Vec3(f[0], f[1], f[2]).dot(sys_->comVelocity(b)) +
+         Vec3(t[0], t[1], t[2]).dot(sys_->angularVelocity(b));
+    dBodySetForce(id, 0, 0, 0);
+    dBodySetTorque(id, 0, 0, 0);
+  }
+  return p;
 }
 
 void Simulation::accountEnergy(double dissState, double dissPower, double inputPower) {
@@ -207,7 +237,7 @@ void Simulation::accountEnergy(double dissState, double dissPower, double inputP
   for (size_t i = 0; i < contactJoints_.size(); ++i) {
     energy_.constraintWork += jointWork(contactJoints_[i], contactFeedback_[i]);
     const dReal* f = contactFeedback_[i].f1;  // on body a: the normal and friction force
-    contactForce_[contactPair_[i]] += Vec3(f[0], f[1], f[2]).norm();
+    contactForce_[contactPair_[i]] += Vec3(f[0], f[1], f[2]).dot(contactNormal_[i]);
   }
   energy_.dissipated += dissPower * h;
   energy_.inputWork += inputPower * h;
@@ -233,7 +263,12 @@ void Simulation::sampleChannels() {
                                        out + channelOffset_[c]);
   for (size_t i = 0; i < model_.probes.size(); ++i, ++c)
     model_.probes[i]->sample(*sys_, fixtureFeedback_, out + channelOffset_[c]);
-  int next = recorder_.size() - 4 - static_cast<int>(contactForce_.size());
+  int next = recorder_.size() - 4 - static_cast<int>(contactForce_.size()) -
+             static_cast<int>(reactionFixtures_.size());
+  for (int i : reactionFixtures_) {
+    const dReal* f = fixtureFeedback_[i].f1;
+    out[next++] = Vec3(f[0], f[1], f[2]).norm();
+  }
   for (double f : contactForce_) out[next++] = f;
   out[next++] = energy_.kinetic;
   out[next++] = energy_.stored;

@@ -58,6 +58,7 @@ class Simulation {
   void createContactJoints();
   void sampleChannels();
   void accountEnergy(double dissState, double dissPower, double inputPower);
+  double prescribedBodyPower();
 
   const Model& model_;
   std::unique_ptr<RigidSystem> sys_;
@@ -68,9 +69,12 @@ class Simulation {
   dJointGroupID contactGroup_;
   std::vector<dJointID> contactJoints_;
   std::vector<dJointFeedback> contactFeedback_;
-  std::vector<int> contactPair_;      // friction pair of each contact joint of this step
-  std::vector<double> contactForce_;  // total contact force per friction pair in the last step, N
-  std::vector<Vec3> v0_, w0_;         // body velocities at the start of the step
+  std::vector<int> contactPair_;  // friction pair of each contact joint of this step
+  std::vector<Vec3> contactNormal_;
+  std::vector<int> reactionFixtures_;  // rig fixtures (not glue) with a reaction channel   // its
+                                       // normal, pointing into body a (the sole)
+  std::vector<double> contactForce_;   // total contact force per friction pair in the last step, N
+  std::vector<Vec3> v0_, w0_;          // body velocities at the start of the step
   ChannelRecorder recorder_;
   std::vector<int> channelOffset_;  // per element, then per probe
   EnergyBalance energy_;

@@ -1,5 +1,5 @@
 #pragma once
-// Knee kinematics in the sense of the Kajzer and Kerrigan tests (docs/channels.md):
+// Knee kinematics in the sense of the Kajzer and Kerrigan tests (docs/notation.md):
 // - shear displacement: displacement of the tibial knee centre relative to the femoral knee centre,
 //   in the femur's axes, minus its initial value. Reported medial-lateral (positive when the tibia
 //   moves medially relative to the femur, as under a lateral impact) and anterior-posterior (+

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/Error.h"
+#include "injury/KneeMeasures.h"
 #include "input/Embedded.h"
 #include "input/TomlReader.h"
 #include "rigid/ContactLaw.h"
@@ -76,7 +77,7 @@ ContactLaw readPadLaw(const TomlReader& f) {
   law.unloadStiffness = f.quantity("unload_stiffness", dim::stiffness, 0.0);
   law.damping = f.quantity("damping", dim::damping, 0.0);
   law.dampingDepth = f.quantity("damping_depth", dim::length, 2e-3);
-  if (std::string err = law.validate(); !err.empty()) f.fail("force", err);
+  if (LawProblem p = law.check(); !p.field.empty()) f.fail(p.field, p.message);
   return law;
 }
 
@@ -127,6 +128,7 @@ void readSimulation(const TomlReader& s, Model& m) {
   m.outputInterval = s.quantity("output_interval", dim::time, 10 * m.timeStep);
   m.gravity = s.vector("gravity", dim::acceleration, Vec3(0, -9.81, 0));
   m.energyTolerance = s.number("energy_tolerance", 0.25);
+  if (m.energyTolerance <= 0) s.fail("energy_tolerance", "must be positive, e.g. 0.25");
   if (m.endTime <= 0) s.fail("end_time", "must be positive");
   if (m.timeStep <= 0 || m.timeStep > m.endTime)
     s.fail("time_step", "must be positive and below end_time");
@@ -146,6 +148,7 @@ LowerLimbOptions readModel(const TomlReader& r, const TomlReader& posture) {
   o.upperBody = r.boolean("upper_body", o.pelvis);
   if (o.upperBody && !o.pelvis) r.fail("upper_body", "needs pelvis = true");
   o.fleshScale = r.number("flesh_scale", 1.0);
+  if (o.fleshScale <= 0) r.fail("flesh_scale", "must be positive (1 = the 50th-percentile male)");
   if (auto ligs = r.optionalTable("ligaments")) {
     auto known = kneeLigamentNames();
     for (const auto& name : ligs->keys()) {
@@ -162,8 +165,13 @@ LowerLimbOptions readModel(const TomlReader& r, const TomlReader& posture) {
   }
   o.p_WPelvis = posture.vector("pelvis_position", dim::length, Vec3(0, 1.0, 0));
   o.R_WPelvis = orientation(posture, "pelvis_orientation");
-  if (auto p = posture.optionalTable("right")) o.rightPosture = readLeg(*p);
-  if (auto p = posture.optionalTable("left")) o.leftPosture = readLeg(*p);
+  for (const char* side : {"right", "left"})
+    if (auto p = posture.optionalTable(side)) {
+      if (!(side == std::string("right") ? o.right : o.left))
+        p->fail("knee_flexion",
+                std::string("the ") + side + " leg is not in the model (model.legs)");
+      (side == std::string("right") ? o.rightPosture : o.leftPosture) = readLeg(*p);
+    }
   return o;
 }
 
@@ -177,11 +185,20 @@ void readFixtures(const TomlReader& root, Model& m) {
                                 : FixtureSpec::Kind::Hinge;
     s.body = bodyIndex(m, f, "body");
     s.name = f.string("name", kind + ":" + m.bodies[s.body].name);
+    for (const auto& other : m.fixtures)
+      if (other.name == s.name) f.fail("name", "\"" + s.name + "\" names another fixture too");
     const BodySpec& b = m.bodies[s.body];
-    s.p_W = b.p_WB + b.R_WB * f.vector("point", dim::length, Vec3::Zero());
-    Vec3 axis = f.vector("axis", dim::none, Vec3::UnitY());
-    if (axis.norm() < 1e-9) f.fail("axis", "must not be zero");
-    s.axis_W = b.R_WB * axis.normalized();
+    // Only the keys the kind uses: a clamp holds the body where it is; a pin holds a point; a
+    // slider lets the body translate along an axis; a hinge lets it turn about an axis through a
+    // point. Points and axes are in the body frame.
+    bool usesPoint = kind == "pin" || kind == "hinge",
+         usesAxis = kind == "slider" || kind == "hinge";
+    if (usesPoint) s.p_W = b.p_WB + b.R_WB * f.vector("point", dim::length, Vec3::Zero());
+    if (usesAxis) {
+      Vec3 axis = f.vector("axis", dim::none);
+      if (axis.norm() < 1e-9) f.fail("axis", "must not be zero");
+      s.axis_W = b.R_WB * axis.normalized();
+    }
     m.fixtures.push_back(s);
   }
   for (const auto& l : root.arrayOfTables("loads")) {
@@ -205,6 +222,7 @@ void readSurfaces(const TomlReader& root, Model& m, LowerLimbShapes& shapes) {
     double k = t.quantity("stiffness", dim::stiffness, 2e5);
     double c = t.quantity("damping", dim::damping, 2e3);
     if (k <= 0) t.fail("stiffness", "must be positive");
+    if (c < 0) t.fail("damping", "must be >= 0");
     CollisionShape plane = makeHalfSpace(name, kGround, n, offset);  // solid where n.x < offset
     for (const auto& sole : shapes.soles)
       m.frictionContacts.push_back({sole.name + "-" + name, sole, plane, mu, k, c});
@@ -234,6 +252,27 @@ void readSurfaces(const TomlReader& root, Model& m, LowerLimbShapes& shapes) {
   }
 }
 
+// Where an impactor is aimed, in the world: a landmark ("right.tibial_plateau") or a body origin,
+// plus aim_point, an offset in that body's frame.
+Vec3 aimPoint(const TomlReader& t, const Model& m, const LowerLimbShapes& shapes) {
+  int body = -2;
+  Vec3 p_B = Vec3::Zero();
+  if (t.has("aim_landmark")) {
+    if (t.has("aim_body")) t.fail("aim_body", "give aim_landmark or aim_body, not both");
+    std::string name = t.string("aim_landmark"), all;
+    for (const auto& l : shapes.landmarks) {
+      if (l.name == name) body = l.body, p_B = l.p_B;
+      all += (all.empty() ? "" : ", ") + l.name;
+    }
+    if (body == -2)
+      t.fail("aim_landmark", "unknown landmark \"" + name + "\"; the model has: " + all);
+  } else {
+    body = bodyIndex(m, t, "aim_body");
+  }
+  const BodySpec& b = m.bodies[body];
+  return b.p_WB + b.R_WB * (p_B + t.vector("aim_point", dim::length, Vec3::Zero()));
+}
+
 void readImpactors(const TomlReader& root, Model& m, const LowerLimbShapes& shapes) {
   for (const auto& t : root.arrayOfTables("impactors")) {
     std::string name = t.string("name", "impactor");
@@ -243,7 +282,10 @@ void readImpactors(const TomlReader& root, Model& m, const LowerLimbShapes& shap
     Vec3 dir = t.vector("direction", dim::none);
     if (dir.norm() < 1e-9) t.fail("direction", "must not be zero");
     dir.normalize();
+    for (const auto& b : m.bodies)
+      if (b.name == name) t.fail("name", "\"" + name + "\" is already a body of the model");
     double speed = t.quantity("speed", dim::velocity);
+    if (speed < 0) t.fail("speed", "must be >= 0 (the direction gives the sense)");
     BodySpec b;
     b.name = name;
     b.inertia.mass = mass;
@@ -264,12 +306,14 @@ void readImpactors(const TomlReader& root, Model& m, const LowerLimbShapes& shap
       b.inertia.I_Com = R * Mat3(I.asDiagonal()) * R.transpose();
     } else if (shape == "box") {
       Vec3 size = t.vector("size", dim::length);
+      if (size.minCoeff() <= 0) t.fail("size", "all three edges must be positive");
       s = makeBox(name + ".face", index, Vec3::Zero(), Mat3::Identity(), size);
       Vec3 sq = size.cwiseProduct(size);
       b.inertia.I_Com =
           (mass / 12 * Vec3(sq.y() + sq.z(), sq.x() + sq.z(), sq.x() + sq.y())).asDiagonal();
     } else {
       double r = t.quantity("radius", dim::length);
+      if (r <= 0) t.fail("radius", "must be positive");
       s = makeSphere(name + ".face", index, Vec3::Zero(), r);
       b.inertia.I_Com = Mat3::Identity() * (0.4 * mass * r * r);
     }
@@ -278,15 +322,16 @@ void readImpactors(const TomlReader& root, Model& m, const LowerLimbShapes& shap
     // Test impactors are guided or launched for a few milliseconds of contact; over a 150 ms run
     // gravity would drop a free one 11 cm down the leg. Set gravity = true for a free-flight body.
     b.gravity = t.boolean("gravity", false);
-    int aimBody = bodyIndex(m, t, "aim_body");
-    const BodySpec& ab = m.bodies[aimBody];
-    Vec3 aim = ab.p_WB + ab.R_WB * t.vector("aim_point", dim::length, Vec3::Zero());
+    Vec3 aim = aimPoint(t, m, shapes);
     double gap = t.quantity("gap", dim::length, 1e-3);
+    if (gap < 0) t.fail("gap", "must be >= 0");
     ContactLaw law = readPadLaw(t.table("pad"));
     m.bodies.push_back(b);
     placeClearOf(m, index, s, shapes, aim, dir, gap);
     m.elements.push_back(std::make_unique<PaddedContact>(name, s, shapes.flesh, law));
     m.headlines.push_back({name + ".force", "peak " + name + " force"});
+    m.probes.push_back(std::make_unique<BodyPositionProbe>(
+        std::vector<std::pair<std::string, int>>{{name, index}}));
   }
 }
 
@@ -305,9 +350,8 @@ std::unique_ptr<Model> loadScenario(const std::string& text, const std::string& 
   TomlReader r(root, file);
   auto m = std::make_unique<Model>();
   readSimulation(r.table("simulation"), *m);
-  TomlReader posture =
-      r.has("posture") ? r.table("posture") : TomlReader(toml::table{}, file, "posture");
   static const toml::table empty;
+  TomlReader posture = r.has("posture") ? r.table("posture") : TomlReader(empty, file, "posture");
   TomlReader modelTable = r.has("model") ? r.table("model") : TomlReader(empty, file, "model");
   LowerLimbOptions o = readModel(modelTable, posture);
   LowerLimbShapes shapes = buildLowerLimb(o, *m);

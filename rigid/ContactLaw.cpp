@@ -26,30 +26,40 @@ double ContactLaw::loadEnergy(double d) const {
   return e;
 }
 
-std::string ContactLaw::validate() const {
-  if (damping < 0.0) return "damping must be >= 0";
-  if (dampingDepth < 0.0) return "damping depth must be >= 0";
-  if (unloadStiffness < 0.0) return "unloading stiffness must be >= 0";
+LawProblem ContactLaw::check() const {
+  if (damping < 0.0) return {"damping", "must be >= 0"};
+  if (dampingDepth < 0.0) return {"damping_depth", "must be >= 0"};
+  if (unloadStiffness < 0.0) return {"unload_stiffness", "must be >= 0"};
   if (kind == Kind::Power) {
-    if (stiffness <= 0.0) return "stiffness must be > 0";
-    if (exponent < 1.0) return "exponent must be >= 1";
+    if (stiffness <= 0.0) return {"stiffness", "must be > 0"};
+    if (exponent < 1.0) return {"exponent", "must be >= 1"};
   } else {
     if (deflection.size() < 2 || deflection.size() != force.size())
-      return "the force-deflection table needs at least two (deflection, force) pairs";
-    if (deflection[0] != 0.0 || force[0] != 0.0) return "the table must start at (0, 0)";
+      return {"force", "the force-deflection table needs at least two (deflection, force) pairs"};
+    if (deflection[0] != 0.0 || force[0] != 0.0) return {"deflection", "the table must start at 0"};
     for (size_t i = 1; i < deflection.size(); ++i) {
-      if (deflection[i] <= deflection[i - 1]) return "deflections must increase";
-      if (force[i] < force[i - 1]) return "forces must not decrease";
+      if (deflection[i] <= deflection[i - 1]) return {"deflection", "deflections must increase"};
+      if (force[i] < force[i - 1]) return {"force", "forces must not decrease"};
     }
-    if (force.back() <= 0.0) return "the table must reach a positive force";
+    if (force.back() <= 0.0) return {"force", "the table must reach a positive force"};
+    // Unloading at least as stiff as every loading segment, so the hysteresis loss only grows.
+    for (size_t i = 1; unloadStiffness > 0.0 && i < deflection.size(); ++i)
+      if (unloadStiffness < (force[i] - force[i - 1]) / (deflection[i] - deflection[i - 1]))
+        return {"unload_stiffness", "must be at least the steepest loading slope of the table"};
   }
   if (unloadStiffness > 0.0) {
     // Unloading must not give back more than loading stored: k_u >= F^2 / (2 E_load) everywhere.
     for (double d = 1e-4; d < 0.2; d *= 1.2)
       if (loadForce(d) * loadForce(d) / (2.0 * unloadStiffness) > loadEnergy(d) * (1 + 1e-9))
-        return "unloading stiffness is too low: unloading would return more energy than loading";
+        return {"unload_stiffness",
+                "too low: unloading would return more energy than loading stored"};
   }
-  return "";
+  return {};
+}
+
+std::string ContactLaw::validate() const {
+  LawProblem p = check();
+  return p.field.empty() ? "" : p.field + ": " + p.message;
 }
 
 ContactResponse evaluateContact(const ContactLaw& law, double d, double ddot, double& dMax) {

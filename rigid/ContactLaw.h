@@ -16,6 +16,11 @@
 
 namespace legsim {
 
+// What is wrong with a law's parameters: the field (as named in scenario files) and why.
+struct LawProblem {
+  std::string field, message;  // both empty when the law is valid
+};
+
 struct ContactLaw {
   enum class Kind { Power, Table };
   Kind kind = Kind::Power;
@@ -29,7 +34,8 @@ struct ContactLaw {
 
   double loadForce(double d) const;   // F_load(d), N
   double loadEnergy(double d) const;  // integral of F_load from 0 to d, J
-  // Checks the parameters; returns an empty string when valid, else what is wrong.
+  // Checks the parameters; check() names the field, validate() gives "field: message" or "".
+  LawProblem check() const;
   std::string validate() const;
 };
 

@@ -2,12 +2,19 @@
 
 namespace legsim {
 
-EnergyReport AppliedLoad::apply(RigidSystem& sys, double*, const StepContext&) const {
+EnergyReport AppliedLoad::apply(RigidSystem& sys, double* h, const StepContext& ctx) const {
   Vec3 f = s_.followsBody ? Vec3(sys.R_WB(s_.body) * s_.force) : s_.force;
   sys.addForceAtPoint(s_.body, f, sys.pointWorld(s_.body, s_.p_B));
   EnergyReport r;
   r.inputPower = f.dot(sys.pointVelocity(s_.body, s_.p_B));
+  h[0] += r.inputPower * ctx.h;  // the same left-rectangle sum as the simulation's input work
   return r;
 }
+
+void AppliedLoad::listChannels(std::vector<ChannelSpec>& out) const {
+  out.push_back({name() + ".work", "J"});
+}
+
+void AppliedLoad::sampleChannels(const double* h, double* out) const { out[0] = h[0]; }
 
 }  // namespace legsim

@@ -30,7 +30,11 @@ struct AppliedLoadSpec {
 class AppliedLoad final : public ForceElement {
  public:
   explicit AppliedLoad(const AppliedLoadSpec& s) : ForceElement(s.name), s_(s) {}
+  // History: [work done so far, J]; channel <name>.work.
+  int historySize() const override { return 1; }
   EnergyReport apply(RigidSystem& sys, double* history, const StepContext& ctx) const override;
+  void listChannels(std::vector<ChannelSpec>& out) const override;
+  void sampleChannels(const double* history, double* out) const override;
 
  private:
   AppliedLoadSpec s_;

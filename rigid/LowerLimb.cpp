@@ -116,6 +116,7 @@ class LegBuilder {
 
   void build(const Side& side) {
     s_ = side;
+    loadCells_.clear();
     placeFrames();
     addFemur();
     addTibia();
@@ -125,6 +126,7 @@ class LegBuilder {
     addKneeContacts();
     addHipAndAnkle();
     addShapes();
+    addLandmarks();
     addProbes();
   }
 
@@ -140,13 +142,14 @@ class LegBuilder {
     hip_P_ = mirror(kHipInPelvis * sKnee_, z);
     knee_F_ = mirror(kKneeInFemur * sFemur_, z);
     ankle_T_ = mirror(kAnkleInTibia * sTibia_, z);
-    // Mirrored legs turn the other way for adduction, rotation, inversion (OpenSim convention).
-    R_WF_ = o_.R_WPelvis * rotationZXY(Vec3(q.hipFlexion, -z * q.hipAdduction, -z * q.hipRotation));
+    // Adduction, internal rotation and inversion turn toward the midline, -z on the right leg: a
+    // positive angle about +x or +y on the right, about -x or -y on the left (OpenSim convention).
+    R_WF_ = o_.R_WPelvis * rotationZXY(Vec3(q.hipFlexion, z * q.hipAdduction, z * q.hipRotation));
     p_WF_ = o_.p_WPelvis + o_.R_WPelvis * hip_P_;
     R_WT_ = R_WF_ * rotationZXY(Vec3(-q.kneeFlexion, 0, 0));
     p_WT_ = p_WF_ + R_WF_ * knee_F_;
     R_WFoot_ =
-        R_WT_ * rotationZXY(Vec3(q.ankleDorsiflexion, -z * q.ankleInversion, -z * q.ankleRotation));
+        R_WT_ * rotationZXY(Vec3(q.ankleDorsiflexion, z * q.ankleInversion, z * q.ankleRotation));
     p_WFoot_ = p_WT_ + R_WT_ * ankle_T_;
   }
 
@@ -287,10 +290,10 @@ class LegBuilder {
     double trochlea =
         patellaInKnee_.x() - 0.005 * s - r;  // anterior femoral surface under the patella
     CollisionShape patella = makeSphere(s_.prefix + "patellar_facet", patella_, facet, r);
-    CollisionShape groove =
-        makeBox(s_.prefix + "trochlea", femur_[2],
-                knee_F_ + Vec3(trochlea - 0.02, patellaInKnee_.y() + 0.01, patellaInKnee_.z()),
-                Mat3::Identity(), Vec3(0.04, 0.06, 0.05) * s);
+    CollisionShape groove = makeBox(
+        s_.prefix + "trochlea", femur_[2],
+        knee_F_ + Vec3(trochlea - 0.02 * s, patellaInKnee_.y() + 0.01 * s, patellaInKnee_.z()),
+        Mat3::Identity(), Vec3(0.04, 0.06, 0.05) * s);
     m_.elements.push_back(std::make_unique<PaddedContact>(s_.prefix + "knee.patellofemoral", groove,
                                                           std::vector{patella}, cartilageLaw(r)));
   }
@@ -365,6 +368,18 @@ class LegBuilder {
                                        mirror(Vec3(0.13 * sFoot_, y, -0.025), s_.z), rs));
     shapes_.soles.push_back(
         makeSphere(s_.prefix + "mt5", foot_body_, mirror(Vec3(0.11 * sFoot_, y, 0.035), s_.z), rs));
+  }
+
+  // Named points that scenarios aim at; they move with the scaling of the model.
+  void addLandmarks() {
+    double plateau = -0.021 * sKnee_;  // the plateau surface, as in addKneeContacts
+    auto add = [&](const char* name, int body, const Vec3& p) {
+      shapes_.landmarks.push_back({s_.prefix + name, body, p});
+    };
+    add("hip_centre", femur_[0], Vec3::Zero());
+    add("knee_centre", femur_[2], knee_F_);
+    add("tibial_plateau", tibia_[0], Vec3(0, plateau, 0));
+    add("ankle_centre", tibia_[2], ankle_T_);
   }
 
   void addProbes() {

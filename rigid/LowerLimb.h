@@ -3,6 +3,7 @@
 // mass, and per leg femur (3 pieces), patella, tibia/fibula (3 pieces), foot; knees held by
 // ligament bundles and condylar contact, hips and ankles by articular bushings and capsules.
 // Sources are given where each number is set (LowerLimb.cpp) and summarised in docs/model.md.
+// Posture angles follow the OpenSim convention on both legs (the left leg mirrored).
 #include <map>
 #include <string>
 #include <vector>
@@ -39,10 +40,18 @@ struct LowerLimbOptions {
   double fleshScale = 1.0;     // scales the soft-tissue surface radii
 };
 
-// Collision surfaces the scenario can put in contact with external bodies.
+// A named anatomical point on a body (e.g. "right.ankle_centre"), in the body frame.
+struct Landmark {
+  std::string name;
+  int body = 0;
+  Vec3 p_B = Vec3::Zero();
+};
+
+// What a scenario can attach to: collision surfaces in contact with external bodies, and landmarks.
 struct LowerLimbShapes {
   std::vector<CollisionShape> flesh;  // skin surfaces of the segments (impactor contact)
   std::vector<CollisionShape> soles;  // heel and forefoot spheres (ground, plates, pedals)
+  std::vector<Landmark> landmarks;    // hip, knee and ankle centres, tibial plateau, per leg
 };
 
 // Names of the ligaments in data/knee (for validation of scenario keys).

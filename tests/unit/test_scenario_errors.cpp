@@ -56,3 +56,45 @@ TEST(ScenarioErrors, TomlSyntaxNamesLine) {
   std::string e = errorOf("[simulation\nname = 1\n");
   EXPECT_NE(e.find("test.toml:1"), std::string::npos) << e;
 }
+
+TEST(ScenarioErrors, PadLawErrorNamesTheFaultyKey) {
+  // Unloading softer than the table's steepest loading segment (12000 - 6500 N over 10 mm).
+  std::string e = errorOf(base(), {"impactors[0].pad.unload_stiffness=\"100 kN/m\""});
+  EXPECT_NE(e.find("impactors[0].pad.unload_stiffness: must be at least the steepest"),
+            std::string::npos)
+      << e;
+  e = errorOf(base(), {"impactors[0].pad.deflection=\"0 10 5 30 40 50 mm\""});
+  EXPECT_NE(e.find("impactors[0].pad.deflection: deflections must increase"), std::string::npos)
+      << e;
+}
+
+TEST(ScenarioErrors, AimLandmarkMustExist) {
+  std::string e = errorOf(base(), {"impactors[0].aim_landmark=\"right.kneecap\""});
+  EXPECT_NE(e.find("impactors[0].aim_landmark: unknown landmark \"right.kneecap\""),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("right.tibial_plateau"), std::string::npos) << e;  // lists the known ones
+}
+
+TEST(ScenarioErrors, FixtureKeysThatTheKindDoesNotUseAreUnknown) {
+  std::string text = base() +
+                     "\n[[fixtures]]\nkind = \"clamp\"\nbody = \"right.femur_prox\"\n"
+                     "point = \"0 0 0 mm\"\n";
+  std::string e = errorOf(text);
+  EXPECT_NE(e.find("fixtures[0].point: unknown key"), std::string::npos) << e;
+}
+
+TEST(ScenarioErrors, PostureOfALegThatIsNotModelled) {
+  std::string e = errorOf(base(), {"posture.left.knee_flexion=\"10 deg\""});
+  EXPECT_NE(e.find("the left leg is not in the model"), std::string::npos) << e;
+}
+
+TEST(ScenarioErrors, NegativeValuesThatMustBePositive) {
+  EXPECT_NE(errorOf(base(), {"simulation.energy_tolerance=-1.0"}).find("must be positive"),
+            std::string::npos);
+  EXPECT_NE(errorOf(base(), {"model.flesh_scale=0.0"}).find("must be positive"), std::string::npos);
+  EXPECT_NE(errorOf(base(), {"ground.damping=\"-1 N*s/m\""}).find("ground.damping: must be >= 0"),
+            std::string::npos);
+  EXPECT_NE(errorOf(base(), {"impactors[0].gap=\"-1 mm\""}).find("impactors[0].gap: must be"),
+            std::string::npos);
+}

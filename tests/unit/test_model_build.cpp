@@ -1,0 +1,80 @@
+// The model as built from a scenario: posture conventions, mirrored legs, channel names.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "core/Simulation.h"
+#include "input/Embedded.h"
+#include "input/Scenario.h"
+
+using namespace legsim;
+
+namespace {
+
+std::unique_ptr<Model> bothLegs(const std::vector<std::string>& sets) {
+  std::vector<std::string> all = {"model.legs=\"both\"", "model.pelvis=true"};
+  all.insert(all.end(), sets.begin(), sets.end());
+  return loadScenario(embeddedFile("scenarios/pedestrian_below_knee_passive.toml"), "test.toml",
+                      all);
+}
+
+Vec3 origin(const Model& m, const std::string& body) { return m.bodies[m.findBody(body)].p_WB; }
+
+// Where the knee centre is (the femur_dist frame origin plus the knee offset): the tibia frames
+// start at the knee centre.
+Vec3 knee(const Model& m, const std::string& side) { return origin(m, side + ".tibia_prox"); }
+
+}  // namespace
+
+// OpenSim convention on both legs: adduction and internal rotation turn toward the midline.
+TEST(ModelBuild, HipAdductionMovesEachKneeTowardTheMidline) {
+  auto neutral = bothLegs({});
+  auto adducted =
+      bothLegs({"posture.right.hip_adduction=\"20 deg\"", "posture.left.hip_adduction=\"20 deg\""});
+  // World z points to the right: the right knee moves to -z, the left knee to +z.
+  EXPECT_LT(knee(*adducted, "right").z(), knee(*neutral, "right").z() - 0.05);
+  EXPECT_GT(knee(*adducted, "left").z(), knee(*neutral, "left").z() + 0.05);
+}
+
+TEST(ModelBuild, HipFlexionMovesTheKneeForwardAndKneeFlexionTheAnkleBack) {
+  auto neutral = bothLegs({});
+  auto flexed =
+      bothLegs({"posture.right.hip_flexion=\"30 deg\"", "posture.right.knee_flexion=\"60 deg\""});
+  EXPECT_GT(knee(*flexed, "right").x(), knee(*neutral, "right").x() + 0.1);
+  // Knee flexed 60 deg past 30 deg of hip flexion: the shank points 30 deg backward.
+  Vec3 shank = origin(*flexed, "right.foot") - knee(*flexed, "right");
+  EXPECT_LT(shank.x(), -0.1);
+}
+
+TEST(ModelBuild, AnkleInversionTurnsTheSoleTowardTheMidline) {
+  auto inverted = bothLegs(
+      {"posture.right.ankle_inversion=\"20 deg\"", "posture.left.ankle_inversion=\"20 deg\""});
+  // The foot frame's -y (the sole normal) gets a medial component on each side.
+  Vec3 soleRight = -(inverted->bodies[inverted->findBody("right.foot")].R_WB.col(1));
+  Vec3 soleLeft = -(inverted->bodies[inverted->findBody("left.foot")].R_WB.col(1));
+  EXPECT_LT(soleRight.z(), -0.3);
+  EXPECT_GT(soleLeft.z(), 0.3);
+}
+
+TEST(ModelBuild, ChannelNamesAreUniqueWithBothLegs) {
+  auto m = bothLegs({});
+  Simulation sim(*m);
+  std::set<std::string> seen;
+  for (int i = 0; i < sim.recorder().size(); ++i)
+    EXPECT_TRUE(seen.insert(sim.recorder().spec(i).name).second) << sim.recorder().spec(i).name;
+  EXPECT_GE(sim.recorder().find("left.tibia.upper.axial_force"), 0);
+  EXPECT_GE(sim.recorder().find("impactor.x"), 0);
+}
+
+// A prescribed impactor moves at its speed whatever the leg does; the work it does on the leg is
+// input work, so the energy balance holds.
+TEST(ModelBuild, PrescribedImpactorKeepsTheEnergyBalance) {
+  auto m = loadScenarioFile("kajzer_shear_20kmh",
+                            {"impactors[0].prescribed=true", "simulation.end_time=\"15 ms\""});
+  Simulation sim(*m);
+  sim.run();
+  int x = sim.recorder().find("impactor.z");
+  ASSERT_GE(x, 0);
+  EXPECT_GT(sim.energy().inputWork, 50.0);  // it pushed the leg
+  EXPECT_LT(std::abs(sim.energy().error()), 0.02 * sim.energyScale());
+}
