@@ -72,3 +72,23 @@ TEST(Cli, BadInputGivesExitCodeTwo) {
 }
 
 }  // namespace
+
+namespace {
+TEST(Cli, DivergingRunStopsWithCodeThreeAndKeepsItsOutputs) {
+  // A 1 ms step is ten times too coarse for the knee contacts: the energy balance catches it.
+  auto dir = std::filesystem::temp_directory_path() / "legsim_cli_diverge";
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(runCli("run kajzer_shear_20kmh --quiet --set 'simulation.time_step=\"1 ms\"' "
+                   "--set 'simulation.output_interval=\"1 ms\"' --out " +
+                   dir.string() + " > /dev/null 2>&1"),
+            3);
+  std::ifstream csv(dir / "channels.csv");
+  int rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_GE(rows, 3);  // the header and the rows written before the divergence
+  std::ifstream summary(dir / "summary.json");
+  std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"completed\": false"), std::string::npos);
+  EXPECT_NE(text.find("diverged"), std::string::npos);
+}
+}  // namespace
