@@ -19,6 +19,7 @@ find_package(fcl 0.7 CONFIG REQUIRED)
 find_package(tomlplusplus 3 CONFIG REQUIRED)
 find_package(CLI11 2 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
+find_package(SUNDIALS 6.4 CONFIG REQUIRED COMPONENTS arkode nvecserial)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode>=0.16)
 pkg_get_variable(ODE_PRECISION ode precision)
@@ -50,6 +51,7 @@ add_library(legsim_lib STATIC
   core/FibrePath.cpp
   core/Channels.cpp
   core/Simulation.cpp
+  core/ContinuousState.cpp
   rigid/SegmentInertia.cpp
   rigid/LowerLimb.cpp
   rigid/Ligament.cpp
@@ -60,6 +62,7 @@ add_library(legsim_lib STATIC
   rigid/PaddedContact.cpp
   rigid/FrictionContact.cpp
   rigid/Fixtures.cpp
+  muscles/HillMuscle.cpp
   injury/KneeMeasures.cpp
   injury/Summary.cpp
   input/TomlReader.cpp
@@ -69,7 +72,7 @@ add_library(legsim_lib STATIC
 target_include_directories(legsim_lib PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(legsim_lib
   PUBLIC Eigen3::Eigen PkgConfig::ODE fcl tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
-  PRIVATE legsim_warnings)
+  PRIVATE SUNDIALS::arkode SUNDIALS::nvecserial legsim_warnings)
 
 add_executable(legsim cli/main.cpp)
 target_link_libraries(legsim PRIVATE legsim_lib CLI11::CLI11 legsim_warnings)

@@ -12,8 +12,9 @@
 namespace legsim {
 
 struct StepContext {
-  double t = 0.0;  // time at the start of the step, s
-  double h = 0.0;  // step size, s
+  double t = 0.0;                 // time at the start of the step, s
+  double h = 0.0;                 // step size, s
+  const double* state = nullptr;  // the element's continuous state at t (see stateSize)
 };
 
 // Energy bookkeeping of one element at the current state (J, W). The scenario's energy balance is
@@ -27,11 +28,13 @@ struct EnergyReport {
   double inputPower = 0.0;  // power delivered by an external agent (preloads), W
 };
 
-// Something that happened during a run, for summary.json (e.g. a ligament bundle failing).
+// Something that happened during a run, for summary.json (a ligament fibre failing, a reflex).
 struct ElementEvent {
+  enum class Kind { Failure, Reflex };
   std::string element;  // element name, e.g. "right.ACL"
   std::string what;     // e.g. "fibre ACLam3 failed"
   double time = 0.0;    // s
+  Kind kind = Kind::Failure;
 };
 
 class ForceElement {
@@ -47,6 +50,15 @@ class ForceElement {
   // Adds the element's forces for the state at the start of the step onto the bodies, advances its
   // history over the step and reports its energy. Must not throw on physical states.
   virtual EnergyReport apply(RigidSystem& sys, double* history, const StepContext& ctx) const = 0;
+
+  // Continuous state (activation dynamics, later tendon lengths and FE nodes), integrated by
+  // SUNDIALS over each step in lock-step with the rigid bodies: y' = f(t, y, history), where the
+  // history is that of the step's force evaluation (core/ContinuousState.h).
+  virtual int stateSize() const { return 0; }
+  virtual void initState(const RigidSystem& /*sys*/, const double* /*history*/,
+                         double* /*y*/) const {}
+  virtual void stateDerivative(double /*t*/, const double* /*y*/, const double* /*history*/,
+                               double* /*ydot*/) const {}
 
   // Output channels, refreshed from history after every step.
   virtual void listChannels(std::vector<ChannelSpec>& /*out*/) const {}

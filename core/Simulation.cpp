@@ -38,6 +38,7 @@ Simulation::Simulation(const Model& model) : model_(model), sys_(makeInitialSyst
   history_.assign(total, 0.0);
   for (size_t i = 0; i < model_.elements.size(); ++i)
     model_.elements[i]->initHistory(*sys_, history_.data() + historyOffset_[i]);
+  createContinuousState();
   createFixtures();
   contactGroup_ = dJointGroupCreate(0);
   contactForce_.assign(model_.frictionContacts.size(), 0.0);
@@ -70,9 +71,9 @@ Simulation::Simulation(const Model& model) : model_(model), sys_(makeInitialSyst
   std::vector<double> copy = history_;
   {
     // Evaluate stored energy without applying forces to the bodies: apply, then clear the forces.
-    StepContext ctx{0.0, model_.timeStep};
     for (size_t i = 0; i < model_.elements.size(); ++i)
-      stored += model_.elements[i]->apply(*sys_, copy.data() + historyOffset_[i], ctx).stored;
+      stored +=
+          model_.elements[i]->apply(*sys_, copy.data() + historyOffset_[i], context(i)).stored;
     for (int b = 0; b < sys_->bodyCount(); ++b) {
       dBodySetForce(sys_->odeBody(b), 0, 0, 0);
       dBodySetTorque(sys_->odeBody(b), 0, 0, 0);
@@ -169,13 +170,35 @@ void Simulation::createContactJoints() {
   }
 }
 
+StepContext Simulation::context(size_t element) const {
+  const double* y = continuous_->size() > 0 ? continuous_->data() + stateOffset_[element] : nullptr;
+  return {time_, model_.timeStep, y};
+}
+
+void Simulation::createContinuousState() {
+  std::vector<double> y0;
+  for (size_t i = 0; i < model_.elements.size(); ++i) {
+    stateOffset_.push_back(static_cast<int>(y0.size()));
+    y0.resize(y0.size() + model_.elements[i]->stateSize(), 0.0);
+    model_.elements[i]->initState(*sys_, history_.data() + historyOffset_[i],
+                                  y0.data() + stateOffset_[i]);
+  }
+  continuous_ = std::make_unique<ContinuousState>(std::move(y0), [this](double t, const double* y,
+                                                                        double* ydot) {
+    for (size_t i = 0; i < model_.elements.size(); ++i)
+      if (model_.elements[i]->stateSize() > 0)
+        model_.elements[i]->stateDerivative(
+            t, y + stateOffset_[i], history_.data() + historyOffset_[i], ydot + stateOffset_[i]);
+  });
+}
+
 void Simulation::step() {
   const double h = model_.timeStep;
   createContactJoints();
-  StepContext ctx{time_, h};
   double stored = 0.0, dissState = 0.0, dissPower = 0.0, inputPower = 0.0;
   for (size_t i = 0; i < model_.elements.size(); ++i) {
-    EnergyReport r = model_.elements[i]->apply(*sys_, history_.data() + historyOffset_[i], ctx);
+    EnergyReport r =
+        model_.elements[i]->apply(*sys_, history_.data() + historyOffset_[i], context(i));
     stored += r.stored;
     dissState += r.dissipatedState;
     dissPower += r.dissipationPower;
@@ -188,6 +211,7 @@ void Simulation::step() {
   // balance tolerance covers.
   energy_.stored = stored;
   dWorldStep(sys_->world(), h);
+  continuous_->advance(time_ + h);  // with the history of this step's force evaluation
   time_ += h;
   ++steps_;
   if (!sys_->finite()) throw DivergenceError(time_, "a body state became NaN or infinite");

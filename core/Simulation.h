@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/ContinuousState.h"
 #include "core/Model.h"
 
 namespace legsim {
@@ -38,6 +39,7 @@ class Simulation {
   long steps() const { return steps_; }
   const EnergyBalance& energy() const { return energy_; }
   const std::vector<double>& history() const { return history_; }
+  const ContinuousState& continuousState() const { return *continuous_; }
   ChannelRecorder& recorder() { return recorder_; }
   const ChannelRecorder& recorder() const { return recorder_; }
 
@@ -55,6 +57,8 @@ class Simulation {
 
  private:
   void createFixtures();
+  void createContinuousState();
+  StepContext context(size_t element) const;
   void createContactJoints();
   void sampleChannels();
   void accountEnergy(double dissState, double dissPower, double inputPower);
@@ -64,6 +68,8 @@ class Simulation {
   std::unique_ptr<RigidSystem> sys_;
   std::vector<double> history_;     // all elements' history, concatenated
   std::vector<int> historyOffset_;  // per element
+  std::vector<int> stateOffset_;    // per element, into the continuous state
+  std::unique_ptr<ContinuousState> continuous_;
   std::vector<dJointID> fixtureJoints_;
   std::vector<dJointFeedback> fixtureFeedback_;
   dJointGroupID contactGroup_;

@@ -60,10 +60,12 @@ void writeSummary(const Simulation& sim, const RunStatus& status, const std::str
                         {"min_time_s", p.minTime}};
   }
   j["peaks"] = peaks;
-  json failures = json::array();
+  json failures = json::array(), reflexes = json::array();
   for (const auto& e : sim.events())
-    failures.push_back({{"element", e.element}, {"event", e.what}, {"time_s", e.time}});
+    (e.kind == ElementEvent::Kind::Failure ? failures : reflexes)
+        .push_back({{"element", e.element}, {"event", e.what}, {"time_s", e.time}});
   j["ligament_failures"] = failures;
+  j["reflexes"] = reflexes;
   const EnergyBalance& e = sim.energy();
   j["energy_J"] = {{"kinetic", e.kinetic},
                    {"gravity", e.gravity},
@@ -112,6 +114,8 @@ std::string summaryTable(const Simulation& sim, const RunStatus& status) {
     os << line;
   }
   auto events = sim.events();
+  std::erase_if(events,
+                [](const ElementEvent& e) { return e.kind != ElementEvent::Kind::Failure; });
   if (events.empty()) os << "  no ligament fibre failed\n";
   std::map<std::string, std::pair<int, double>> first;
   for (const auto& e : events) {

@@ -52,6 +52,7 @@ class ScenarioRun {
   std::map<std::string, double> firstFailures() const {
     std::map<std::string, double> out;
     for (const auto& e : sim_->events()) {
+      if (e.kind != ElementEvent::Kind::Failure) continue;
       auto it = out.find(e.element);
       if (it == out.end() || e.time < it->second) out[e.element] = e.time;
     }

@@ -23,6 +23,7 @@
 #include <functional>
 #include <vector>
 
+#include "muscles/HillMuscle.h"
 #include "rigid/ArticularBushing.h"
 #include "rigid/Fixtures.h"
 #include "rigid/JointCapsule.h"
@@ -641,6 +642,36 @@ TEST(ElementEnergy, ContactFacesOnLegCapsule) {
     EXPECT_GT(tr.peakStored, 1.0);
     EXPECT_NEAR(tr.work, 0.0, kTolerance * tr.scale);
   }
+}
+
+// --- Hill muscle ---
+
+// A pennate muscle with a tendon from a ground point to a body moving along y, active at 0.6: the
+// motion stretches it into the passive region and lets it shorten fast, so the contractile element
+// both absorbs and delivers work (input), the damper dissipates and the passive element stores.
+TEST(ElementEnergy, HillMuscleActiveStretchShortenCycle) {
+  RigidSystem sys(Vec3::Zero());
+  int shank = sys.addBody("shank", offsetBody(), Vec3(0, 0.30, 0), Mat3::Identity());
+  HillMuscleParams p;
+  p.name = "soleus";
+  p.path = FibrePath({{kGround, Vec3::Zero()}, {shank, Vec3(0.01, 0, 0)}});
+  p.maxForce = 3000.0;
+  p.optimalLength = 0.05;
+  p.tendonSlackLength = 0.25;
+  p.pennation = 20.0 * kDeg;
+  p.maxVelocity = 0.3;
+  p.initialActivation = 0.6;
+  HillMuscle muscle(p);
+  auto move = [&](double t) {
+    // Fibre from 0.8 to 1.5 l_opt and back; rates up to ~0.6 V_max.
+    Smooth y = throughWaypoints({0.288, 0.325, 0.29, 0.31, 0.288}, 0.02, t);
+    prescribe(sys, shank, Vec3(0, y.x, 0), Mat3::Identity(), Vec3(0, y.rate, 0), Vec3::Zero());
+  };
+  EnergyTrace tr = runPrescribed(sys, muscle, move, 0.08);
+  expectBalanced(tr);
+  EXPECT_GT(tr.peakStored, 0.05 * tr.scale);           // the passive element was stretched
+  EXPECT_GT(tr.dissipated, 0.05 * tr.scale);           // the damper worked
+  EXPECT_GT(std::abs(tr.inputWork), 0.05 * tr.scale);  // and the contractile element
 }
 
 // --- Applied load ---

@@ -1,0 +1,185 @@
+// The Hill muscle against its formulas (literature.md §1), its isometric force, its activation
+// dynamics integrated by SUNDIALS, and the stretch reflex's 20 ms delay.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/Simulation.h"
+#include "muscles/HillMuscle.h"
+
+using namespace legsim;
+
+namespace {
+const HillShape kShape = HillShape::standard();
+
+BodyInertia block() {
+  BodyInertia b;
+  b.mass = 1.0;
+  b.I_Com = Mat3::Identity() * 1e-3;
+  return b;
+}
+}  // namespace
+
+TEST(HillMuscle, ForceLengthIsTheGaussianOfMo2018) {
+  EXPECT_DOUBLE_EQ(forceLength(1.0, 0.4), 1.0);
+  EXPECT_NEAR(forceLength(1.4, 0.4), std::exp(-1.0), 1e-15);
+  EXPECT_NEAR(forceLength(0.6, 0.4), std::exp(-1.0), 1e-15);
+  EXPECT_NEAR(forceLength(1.2, 0.3), std::exp(-(0.2 / 0.3) * (0.2 / 0.3)), 1e-15);
+}
+
+TEST(HillMuscle, ForceVelocityIsMukherjee2007) {
+  const HillShape& s = kShape;
+  EXPECT_DOUBLE_EQ(forceVelocity(0.0, s), 1.0);
+  EXPECT_DOUBLE_EQ(forceVelocity(-1.0, s), 0.0);
+  EXPECT_DOUBLE_EQ(forceVelocity(-1.5, s), 0.0);
+  EXPECT_NEAR(forceVelocity(-0.5, s), s.cShort * 0.5 / (s.cShort + 0.5), 1e-15);
+  EXPECT_NEAR(forceVelocity(0.5, s), (s.cLeng + s.cMvl * 0.5) / (s.cLeng + 0.5), 1e-15);
+  EXPECT_NEAR(forceVelocity(1e6, s), s.cMvl, 1e-5);  // the eccentric plateau
+  // The constants make the curve smooth through isometric (slope 5 on both sides, Millard 2012).
+  const double d = 1e-7;
+  EXPECT_NEAR((forceVelocity(d, s) - 1.0) / d, 5.0, 1e-4);
+  EXPECT_NEAR((1.0 - forceVelocity(-d, s)) / d, 5.0, 1e-4);
+  // Inside literature.md's ranges.
+  EXPECT_TRUE(s.cShort >= 0.1 && s.cShort <= 1.0);
+  EXPECT_TRUE(s.cLeng >= 0.07 && s.cLeng <= 0.17);
+  EXPECT_TRUE(s.cMvl >= 1.3 && s.cMvl <= 1.5);
+}
+
+TEST(HillMuscle, PassiveElementIsThelen2003AndItsEnergyIsItsIntegral) {
+  EXPECT_DOUBLE_EQ(passiveForce(1.0, kShape), 0.0);
+  EXPECT_NEAR(passiveForce(1.6, kShape), 1.0, 1e-12);  // F_max at 60 % strain
+  const int n = 100000;
+  const double dl = 0.5 / n;
+  double numeric = 0.0;  // midpoint rule, error O(dl^2)
+  for (int i = 0; i < n; ++i) numeric += passiveForce(1.0 + (i + 0.5) * dl, kShape) * dl;
+  EXPECT_NEAR(passiveEnergy(1.5, kShape), numeric, 1e-9);
+}
+
+TEST(HillMuscle, WintersMaxVelocity) {
+  // Soni 2007 eq. 1: V_max = 2 L + 8 L C_fast; a 0.1 m fibre with half fast fibres: 0.6 m/s.
+  EXPECT_DOUBLE_EQ(wintersMaxVelocity(0.1, 0.5), 0.6);
+}
+
+TEST(HillMuscle, IsometricForceAtOptimalLengthIsAFmaxCosAlpha) {
+  RigidSystem sys(Vec3::Zero());
+  const double alpha = 25.0 * kDeg, lOpt = 0.08, lTendon = 0.20;
+  // Path length so that the fibre is at l_opt: l_t + l_opt cos(alpha).
+  int b = sys.addBody("insertion", block(), Vec3(0, lTendon + lOpt * std::cos(alpha), 0),
+                      Mat3::Identity());
+  HillMuscleParams p;
+  p.name = "tibialis_anterior";
+  p.path = FibrePath({{kGround, Vec3::Zero()}, {b, Vec3::Zero()}});
+  p.maxForce = 1000.0;
+  p.optimalLength = lOpt;
+  p.tendonSlackLength = lTendon;
+  p.pennation = alpha;
+  p.maxVelocity = 0.8;
+  p.initialActivation = 0.7;
+  HillMuscle m(p);
+  double fibre = 0.0, cosAlpha = 0.0;
+  m.fibreGeometry(lTendon + lOpt * std::cos(alpha), fibre, cosAlpha);
+  EXPECT_NEAR(fibre, lOpt, 1e-12);
+  EXPECT_NEAR(cosAlpha, std::cos(alpha), 1e-12);
+  std::vector<double> h(m.historySize());
+  m.initHistory(sys, h.data());
+  double a = 0.7;
+  m.apply(sys, h.data(), StepContext{0.0, 1e-4, &a});
+  EXPECT_NEAR(h[2], 0.7 * 1000.0 * std::cos(alpha), 1e-9);  // path tension
+  const dReal* f = dBodyGetForce(sys.odeBody(b));
+  EXPECT_NEAR(f[1], -0.7 * 1000.0 * std::cos(alpha), 1e-9);  // pulls the insertion to the origin
+}
+
+namespace {
+// One muscle from the world origin to a prescribed (kinematic) body that moves away at 0.2 m/s from
+// t = 0: the fibre stretches steadily, so the reflex threshold is crossed at a known time.
+struct ReflexRig {
+  Model model;
+  explicit ReflexRig(double threshold, double excitationStep = -1.0) {
+    model.gravity = Vec3::Zero();
+    model.timeStep = 1e-4;
+    model.endTime = 0.1;
+    BodySpec b;
+    b.name = "foot";
+    b.inertia = block();
+    b.p_WB = Vec3(0, 0.3, 0);
+    b.v_WCom = Vec3(0, 0.2, 0);
+    b.kinematic = true;
+    model.bodies.push_back(b);
+    HillMuscleParams p;
+    p.name = "soleus";
+    p.path = FibrePath({{kGround, Vec3::Zero()}, {0, Vec3::Zero()}});
+    p.maxForce = 3000.0;
+    p.optimalLength = 0.3;  // a bar without tendon, at optimal length at t = 0
+    p.maxVelocity = 1.8;
+    p.initialActivation = 0.1;
+    p.reflex = {threshold > 0, threshold, 0.020, 1.0};
+    if (excitationStep > 0)
+      p.profile = {{0.0, excitationStep, excitationStep + 1e-9}, {0.1, 0.1, 1.0}};
+    model.elements.push_back(std::make_unique<HillMuscle>(p));
+  }
+};
+
+// Runs and returns (trigger time, activation history sampled every step).
+std::pair<double, std::vector<double>> runReflex(ReflexRig& rig) {
+  Simulation sim(rig.model);
+  std::vector<double> a;
+  int ch = sim.recorder().find("soleus.activation");
+  while (sim.time() < 0.08 - 1e-9) {
+    sim.step();
+    a.push_back(sim.recorder().currentValues()[ch]);
+  }
+  double trigger = -1.0;
+  for (const auto& e : sim.events())
+    if (e.kind == ElementEvent::Kind::Reflex) trigger = e.time;
+  return {trigger, a};
+}
+}  // namespace
+
+TEST(HillMuscle, StretchReflexFires20msAfterTheThresholdIsCrossed) {
+  // 1 % of 0.3 m is 3 mm, reached at 0.2 m/s after 15 ms.
+  ReflexRig rig(0.01);
+  auto [trigger, a] = runReflex(rig);
+  EXPECT_NEAR(trigger, 0.015, 1.5e-4);
+  // The activation (sampled after each 0.1 ms step) stays at its standing level until 20 ms after
+  // the trigger, then rises through the activation dynamics.
+  auto at = [&](double t) { return a[static_cast<size_t>(std::lround(t / 1e-4)) - 1]; };
+  EXPECT_NEAR(at(trigger + 0.0195), 0.1, 1e-6);
+  EXPECT_GT(at(trigger + 0.0215), 0.1 + 0.01);
+  EXPECT_GT(at(trigger + 0.045), 0.8);
+  // Without the reflex nothing changes.
+  ReflexRig off(0.0);
+  auto [none, flat] = runReflex(off);
+  EXPECT_LT(none, 0.0);
+  EXPECT_NEAR(flat.back(), 0.1, 1e-9);
+}
+
+TEST(HillMuscle, ActivationDynamicsFollowThelen2003) {
+  // An excitation step from 0.1 to 1 at 10 ms. Reference: the Thelen 2003 equation integrated here
+  // with RK4 at 1 us; the simulation's ARKODE integration must agree to 1e-4 at every step.
+  ReflexRig rig(0.0, 0.010);
+  auto [trigger, a] = runReflex(rig);
+  const HillShape& s = kShape;
+  auto rate = [&](double act, double u) {
+    double tau =
+        u > act ? s.tauActivation * (0.5 + 1.5 * act) : s.tauDeactivation / (0.5 + 1.5 * act);
+    return (u - act) / tau;
+  };
+  double ref = 0.1, t = 0.010;
+  const double dt = 1e-6;
+  double worst = 0.0;
+  // a[k] is the activation at the start of step k + 1, t = k * 0.1 ms: the value the muscle's force
+  // of that step used (forces and continuous state advance in lock-step).
+  for (size_t k = 100; k < a.size(); ++k) {
+    double target = static_cast<double>(k) * 1e-4;
+    while (t < target - 0.5 * dt) {
+      double k1 = rate(ref, 1.0), k2 = rate(ref + 0.5 * dt * k1, 1.0),
+             k3 = rate(ref + 0.5 * dt * k2, 1.0), k4 = rate(ref + dt * k3, 1.0);
+      ref += dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+      t += dt;
+    }
+    worst = std::max(worst, std::abs(a[k] - ref));
+  }
+  EXPECT_LT(worst, 1e-4);
+  EXPECT_NEAR(a[100], 0.1, 1e-9);  // at the step
+  EXPECT_GT(a.back(), 0.98);       // and near full activation 70 ms later
+}
