@@ -63,11 +63,13 @@ add_library(legsim_lib STATIC
   rigid/FrictionContact.cpp
   rigid/Fixtures.cpp
   muscles/HillMuscle.cpp
+  muscles/MuscleSet.cpp
   injury/KneeMeasures.cpp
   injury/Summary.cpp
   input/TomlReader.cpp
   input/Scenario.cpp
   input/Embedded.cpp
+  input/CsvTable.cpp
   ${LEGSIM_EMBED_CPP})
 target_include_directories(legsim_lib PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(legsim_lib

@@ -57,7 +57,10 @@ Simulation::Simulation(const Model& model) : model_(model), sys_(makeInitialSyst
   for (size_t i = 0; i < model_.fixtures.size(); ++i)
     if (model_.fixtures[i].kind != FixtureSpec::Kind::Glue) {
       reactionFixtures_.push_back(static_cast<int>(i));
-      specs.push_back({model_.fixtures[i].name + ".reaction_force", "N"});
+      if (model_.fixtures[i].kind == FixtureSpec::Kind::NoRotation)
+        specs.push_back({model_.fixtures[i].name + ".reaction_torque", "N*m"});
+      else
+        specs.push_back({model_.fixtures[i].name + ".reaction_force", "N"});
     }
   for (const auto& c : model_.frictionContacts) specs.push_back({c.name + ".normal_force", "N"});
   specs.push_back({"energy.kinetic", "J"});
@@ -124,6 +127,20 @@ void Simulation::createFixtures() {
         dJointAttach(j, a, b);
         dJointSetHingeAnchor(j, f.p_W.x(), f.p_W.y(), f.p_W.z());
         dJointSetHingeAxis(j, f.axis_W.x(), f.axis_W.y(), f.axis_W.z());
+        break;
+      case FixtureSpec::Kind::NoRotation:
+        // An angular motor about the three world axes holding the angular velocity at zero: the
+        // body translates freely but keeps its orientation (e.g. a pelvis held level by the inertia
+        // of the upper body that the model leaves out).
+        j = dJointCreateAMotor(w, nullptr);
+        dJointAttach(j, a, b);
+        dJointSetAMotorMode(j, dAMotorUser);
+        dJointSetAMotorNumAxes(j, 3);
+        for (int k = 0; k < 3; ++k) {
+          dJointSetAMotorAxis(j, k, 0, k == 0, k == 1, k == 2);
+          dJointSetAMotorParam(j, dParamVel + dParamGroup * k, 0.0);
+          dJointSetAMotorParam(j, dParamFMax + dParamGroup * k, 1e6);  // N*m, never reached
+        }
         break;
     }
     dJointSetFeedback(j, &fixtureFeedback_[i]);
@@ -290,7 +307,8 @@ void Simulation::sampleChannels() {
   int next = recorder_.size() - 4 - static_cast<int>(contactForce_.size()) -
              static_cast<int>(reactionFixtures_.size());
   for (int i : reactionFixtures_) {
-    const dReal* f = fixtureFeedback_[i].f1;
+    bool torque = model_.fixtures[i].kind == FixtureSpec::Kind::NoRotation;
+    const dReal* f = torque ? fixtureFeedback_[i].t1 : fixtureFeedback_[i].f1;
     out[next++] = Vec3(f[0], f[1], f[2]).norm();
   }
   for (double f : contactForce_) out[next++] = f;

@@ -75,10 +75,9 @@ class Simulation {
   dJointGroupID contactGroup_;
   std::vector<dJointID> contactJoints_;
   std::vector<dJointFeedback> contactFeedback_;
-  std::vector<int> contactPair_;  // friction pair of each contact joint of this step
-  std::vector<Vec3> contactNormal_;
-  std::vector<int> reactionFixtures_;  // rig fixtures (not glue) with a reaction channel   // its
-                                       // normal, pointing into body a (the sole)
+  std::vector<int> contactPair_;       // friction pair of each contact joint of this step
+  std::vector<Vec3> contactNormal_;    // its normal, pointing into body a (the sole)
+  std::vector<int> reactionFixtures_;  // rig fixtures (not glue) with a reaction channel
   std::vector<double> contactForce_;   // total contact force per friction pair in the last step, N
   std::vector<Vec3> v0_, w0_;          // body velocities at the start of the step
   ChannelRecorder recorder_;

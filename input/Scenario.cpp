@@ -7,6 +7,7 @@
 #include "injury/KneeMeasures.h"
 #include "input/Embedded.h"
 #include "input/TomlReader.h"
+#include "muscles/MuscleSet.h"
 #include "rigid/ContactLaw.h"
 #include "rigid/LowerLimb.h"
 #include "rigid/PaddedContact.h"
@@ -168,7 +169,7 @@ LowerLimbOptions readModel(const TomlReader& r, const TomlReader& posture) {
   for (const char* side : {"right", "left"})
     if (auto p = posture.optionalTable(side)) {
       if (!(side == std::string("right") ? o.right : o.left))
-        p->fail("knee_flexion",
+        p->fail(p->keys().empty() ? "knee_flexion" : p->keys().front(),
                 std::string("the ") + side + " leg is not in the model (model.legs)");
       (side == std::string("right") ? o.rightPosture : o.leftPosture) = readLeg(*p);
     }
@@ -178,15 +179,18 @@ LowerLimbOptions readModel(const TomlReader& r, const TomlReader& posture) {
 void readFixtures(const TomlReader& root, Model& m) {
   for (const auto& f : root.arrayOfTables("fixtures")) {
     FixtureSpec s;
-    std::string kind = f.choice("kind", {"clamp", "pin", "slider", "hinge"}, "clamp");
+    std::string kind =
+        f.choice("kind", {"clamp", "pin", "slider", "hinge", "no_rotation"}, "clamp");
     s.kind = kind == "clamp"    ? FixtureSpec::Kind::Clamp
              : kind == "pin"    ? FixtureSpec::Kind::Pin
              : kind == "slider" ? FixtureSpec::Kind::Slider
-                                : FixtureSpec::Kind::Hinge;
+             : kind == "hinge"  ? FixtureSpec::Kind::Hinge
+                                : FixtureSpec::Kind::NoRotation;
     s.body = bodyIndex(m, f, "body");
     s.name = f.string("name", kind + ":" + m.bodies[s.body].name);
     for (const auto& other : m.fixtures)
-      if (other.name == s.name) f.fail("name", "\"" + s.name + "\" names another fixture too");
+      if (other.name == s.name)
+        f.fail("name", "\"" + s.name + "\" is already the name of a fixture or glue joint");
     const BodySpec& b = m.bodies[s.body];
     // Only the keys the kind uses: a clamp holds the body where it is; a pin holds a point; a
     // slider lets the body translate along an axis; a hinge lets it turn about an axis through a
@@ -205,6 +209,9 @@ void readFixtures(const TomlReader& root, Model& m) {
     AppliedLoadSpec s;
     s.body = bodyIndex(m, l, "body");
     s.name = l.string("name", "load:" + m.bodies[s.body].name);
+    for (const auto& e : m.elements)
+      if (e->name() == s.name)
+        l.fail("name", "\"" + s.name + "\" names another load or element too; give each a name");
     s.p_B = l.vector("point", dim::length, Vec3::Zero());
     s.force = l.vector("force", dim::force);
     s.followsBody = l.choice("frame", {"world", "body"}, "world") == "body";
@@ -234,6 +241,9 @@ void readSurfaces(const TomlReader& root, Model& m, LowerLimbShapes& shapes) {
   }
   for (const auto& p : root.arrayOfTables("plates")) {
     std::string name = p.string("name");
+    for (const auto& c : m.frictionContacts)
+      if (c.b.name == name)
+        p.fail("name", "\"" + name + "\" names another surface (or the ground)");
     Vec3 n = p.vector("normal", dim::none);
     if (n.norm() < 1e-9) p.fail("normal", "must not be zero");
     n.normalize();
@@ -295,7 +305,8 @@ void readImpactors(const TomlReader& root, Model& m, const LowerLimbShapes& shap
       // A cylindrical face with rounded ends; `length` is the straight part. Inertia: a solid
       // cylinder of that length (the impactor's rotation hardly matters; its mass does).
       double r = t.quantity("radius", dim::length), len = t.quantity("length", dim::length);
-      if (r <= 0 || len < 0) t.fail("radius", "radius must be positive and length >= 0");
+      if (r <= 0) t.fail("radius", "must be positive");
+      if (len < 0) t.fail("length", "must be >= 0 (the straight part of the capsule)");
       Vec3 axis = t.vector("axis", dim::none);
       if (axis.norm() < 1e-9) t.fail("axis", "must not be zero");
       axis.normalize();
@@ -335,6 +346,46 @@ void readImpactors(const TomlReader& root, Model& m, const LowerLimbShapes& shap
   }
 }
 
+// [muscles]: a shipped set, the pre-impact state, reflex parameters and excitation tables.
+void readMuscles(const TomlReader& t, Model& m, const LowerLimbShapes& shapes) {
+  MuscleSetOptions o;
+  o.set = t.choice("set", muscleSetNames());
+  std::string state = t.choice("state", {"S1", "S2", "S3"});
+  o.state = state == "S1"   ? MuscleState::Unaware
+            : state == "S2" ? MuscleState::Bracing
+                            : MuscleState::Cadaver;
+  o.reflexThresholdStrain = t.number("reflex_threshold", o.reflexThresholdStrain);
+  if (o.reflexThresholdStrain <= 0) t.fail("reflex_threshold", "must be a positive fibre strain");
+  o.reflexDelay = t.quantity("reflex_delay", dim::time, o.reflexDelay);
+  if (o.reflexDelay < 0) t.fail("reflex_delay", "must be >= 0");
+  o.reflexExcitation = t.number("reflex_excitation", o.reflexExcitation);
+  if (o.reflexExcitation < 0 || o.reflexExcitation > 1)
+    t.fail("reflex_excitation", "must be between 0 and 1");
+  o.fastFibreFraction = t.number("fast_fibre_fraction", o.fastFibreFraction);
+  if (o.fastFibreFraction < 0 || o.fastFibreFraction > 1)
+    t.fail("fast_fibre_fraction", "must be between 0 and 1");
+  auto names = musclesOf(o.set);
+  for (const auto& p : t.arrayOfTables("profiles")) {
+    std::string muscle = p.choice("muscle", names);
+    ExcitationProfile prof;
+    prof.time = p.list("time", dim::time);
+    prof.excitation = p.list("excitation", dim::none);
+    if (prof.time.empty() || prof.time.size() != prof.excitation.size())
+      p.fail("excitation", "needs one value per time");
+    for (size_t i = 1; i < prof.time.size(); ++i)
+      if (prof.time[i] <= prof.time[i - 1]) p.fail("time", "times must increase");
+    for (double u : prof.excitation)
+      if (u < 0 || u > 1) p.fail("excitation", "excitations are between 0 and 1");
+    if (o.profiles.count(muscle)) p.fail("muscle", "\"" + muscle + "\" has two profiles");
+    o.profiles[muscle] = prof;
+  }
+  try {
+    addMuscleSet(o, shapes, m);
+  } catch (const InputError& e) {
+    t.fail("set", e.what());
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<Model> loadScenario(const std::string& text, const std::string& file,
@@ -358,6 +409,7 @@ std::unique_ptr<Model> loadScenario(const std::string& text, const std::string& 
   readSurfaces(r, *m, shapes);
   readFixtures(r, *m);
   readImpactors(r, *m, shapes);
+  if (auto mt = r.optionalTable("muscles")) readMuscles(*mt, *m, shapes);
   r.finish();
   for (const char* side : {"right", "left"}) {
     std::string k = std::string(side) + ".knee";

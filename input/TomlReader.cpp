@@ -155,6 +155,16 @@ std::string TomlReader::choice(const std::string& key, const std::vector<std::st
   fail(key, "expected one of " + all + ", got \"" + v + "\"");
 }
 
+std::string TomlReader::choice(const std::string& key,
+                               const std::vector<std::string>& options) const {
+  if (!has(key)) {
+    std::string all;
+    for (const auto& o : options) all += (all.empty() ? "" : ", ") + ("\"" + o + "\"");
+    fail(key, "missing key; expected one of " + all);
+  }
+  return choice(key, options, "");
+}
+
 TomlReader TomlReader::table(const std::string& key) const {
   auto t = optionalTable(key);
   if (!t) fail(key, "missing table [" + dotted(key) + "]");

@@ -35,6 +35,7 @@ class TomlReader {
   std::string string(const std::string& key, const std::string& fallback) const;
   std::string choice(const std::string& key, const std::vector<std::string>& options,
                      const std::string& fallback) const;
+  std::string choice(const std::string& key, const std::vector<std::string>& options) const;
 
   TomlReader table(const std::string& key) const;  // required sub-table
   std::optional<TomlReader> optionalTable(const std::string& key) const;

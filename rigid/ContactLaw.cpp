@@ -34,9 +34,11 @@ LawProblem ContactLaw::check() const {
     if (stiffness <= 0.0) return {"stiffness", "must be > 0"};
     if (exponent < 1.0) return {"exponent", "must be >= 1"};
   } else {
-    if (deflection.size() < 2 || deflection.size() != force.size())
+    if (deflection.size() != force.size()) return {"force", "needs one force per deflection"};
+    if (deflection.size() < 2)
       return {"force", "the force-deflection table needs at least two (deflection, force) pairs"};
-    if (deflection[0] != 0.0 || force[0] != 0.0) return {"deflection", "the table must start at 0"};
+    if (deflection[0] != 0.0) return {"deflection", "the table must start at 0"};
+    if (force[0] != 0.0) return {"force", "the table must start at 0 N"};
     for (size_t i = 1; i < deflection.size(); ++i) {
       if (deflection[i] <= deflection[i - 1]) return {"deflection", "deflections must increase"};
       if (force[i] < force[i - 1]) return {"force", "forces must not decrease"};

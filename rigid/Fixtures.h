@@ -9,7 +9,7 @@
 namespace legsim {
 
 struct FixtureSpec {
-  enum class Kind { Clamp, Pin, Slider, Hinge, Glue };
+  enum class Kind { Clamp, Pin, Slider, Hinge, NoRotation, Glue };
   std::string name;
   Kind kind = Kind::Clamp;
   int body = kGround;           // the constrained body (first body of a glue)

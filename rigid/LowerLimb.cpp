@@ -127,6 +127,7 @@ class LegBuilder {
     addHipAndAnkle();
     addShapes();
     addLandmarks();
+    recordFrames();
     addProbes();
   }
 
@@ -212,13 +213,29 @@ class LegBuilder {
     foot_body_ = addBody("foot", in, p_WFoot_, R_WFoot_);
   }
 
-  // Maps a Lenhart knee point to (body, point in that body's frame).
+  // Maps a Lenhart knee point (femur_distal, tibia_proximal or patella frame, origin at the knee)
+  // to (body, point in that body's frame).
   PathPoint kneePoint(const std::string& body, const Vec3& p) const {
     Vec3 q = mirror(p * sKnee_, s_.z);
     if (body == "femur") return {femur_[2], knee_F_ + q};
     if (body == "tibia") return {tibia_[0], q};
     if (body == "patella") return {patella_, q};
     throw InputError("data/knee/lenhart2015_bundles.csv: unknown body '" + body + "'");
+  }
+
+  void recordFrames() {
+    LegFrames f;
+    f.prefix = s_.prefix;
+    f.z = s_.z;
+    f.pelvis = pelvis_ >= 0 ? pelvis_ : -2;
+    for (int i = 0; i < 3; ++i) f.femur[i] = femur_[i], f.tibia[i] = tibia_[i];
+    f.patella = patella_;
+    f.foot = foot_body_;
+    f.sFemur = sFemur_, f.sTibia = sTibia_, f.sKnee = sKnee_, f.sFoot = sFoot_;
+    f.kneeInFemur = knee_F_;
+    f.ankleInTibia = ankle_T_;
+    f.cuts = o_.boneCuts;
+    shapes_.legs.push_back(f);
   }
 
   void addKneeLigaments() {
@@ -321,7 +338,8 @@ class LegBuilder {
           std::array{flex, mirrorRange(add), mirrorRange(rot)}));
     }
     // Knee flexion stop (thigh-calf contact): ToyLanding knee lower limit, 120 deg, 10 N*m/deg, 10
-    // deg, 0.25 N*m*s/deg. Varus/valgus, rotation and hyperextension are left to the ligaments.
+    // deg, 0.25 N*m*s/deg. Varus/valgus and rotation are left to the ligaments; the 30 deg upper
+    // bound is only a last stop far beyond the hyperextension that the cruciates and capsule allow.
     CapsuleAxis kneeFlex{-120 * kDeg, 30 * kDeg, 10 / kDeg, 10 * kDeg, 0.25 / kDeg, 0.0};
     CapsuleAxis free{-kPi, kPi, 0.0, 2 * kDeg, 0.0, 0.0};
     m_.elements.push_back(std::make_unique<JointCapsule>(
@@ -411,6 +429,30 @@ class LegBuilder {
 };
 
 }  // namespace
+
+PathPoint LegFrames::point(const std::string& frame, const Vec3& p) const {
+  auto piece = [&](const int bodies[3], const Vec3& q, const Vec3& axis) {
+    double f = q.dot(axis) / axis.squaredNorm();  // 0 at the proximal joint, 1 at the distal
+    return bodies[f < cuts[0] ? 0 : f < cuts[1] ? 1 : 2];
+  };
+  if (frame == "femur") {
+    Vec3 q = mirror(p * sFemur, z);
+    return {piece(femur, q, kneeInFemur), q};
+  }
+  if (frame == "tibia") {
+    Vec3 q = mirror(p * sTibia, z);
+    return {piece(tibia, q, ankleInTibia), q};
+  }
+  if (frame == "patella") return {patella, mirror(p * sKnee, z)};
+  if (frame == "foot") return {foot, mirror(p * sFoot, z)};
+  if (frame == "pelvis") {
+    if (pelvis == -2)
+      throw InputError("a pelvis point needs the pelvis in the model (model.pelvis)");
+    return {pelvis, mirror(p * sKnee, z)};  // the pelvis scales like the hip offset
+  }
+  throw InputError("unknown model frame '" + frame +
+                   "' (expected pelvis, femur, tibia, patella or foot)");
+}
 
 std::vector<std::string> kneeLigamentNames() {
   return {"ACL", "PCL", "MCL", "LCL", "PFL", "capsule", "PT", "mPFL", "lPFL"};

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/FibrePath.h"
 #include "core/Model.h"
 #include "rigid/CollisionShape.h"
 
@@ -47,8 +48,25 @@ struct Landmark {
   Vec3 p_B = Vec3::Zero();
 };
 
+// One leg's bodies and how points given in the unscaled model frames (Lenhart 2015 / OpenSim:
+// x anterior, y superior, z right; data/knee, data/muscles) map onto them.
+struct LegFrames {
+  std::string prefix;  // "right." or "left."
+  double z = 1.0;      // +1 right, -1 left: data are right-leg values, mirrored in z
+  int pelvis = -2;     // -2 when the model has no pelvis
+  int femur[3]{}, tibia[3]{}, patella = 0, foot = 0;
+  double sFemur = 1, sTibia = 1, sKnee = 1, sFoot = 1;  // segment scale factors
+  Vec3 kneeInFemur, ankleInTibia;                       // scaled, in the femur and tibia frames
+  std::array<double, 2> cuts{0.2, 0.8};                 // long-bone piece boundaries
+  // The body and body-frame point of a data point in frame "pelvis", "femur", "tibia", "patella"
+  // or "foot"; femur and tibia points go to the piece (proximal, shaft, distal) that holds them.
+  // Throws InputError for an unknown frame or a pelvis point when there is no pelvis.
+  PathPoint point(const std::string& frame, const Vec3& p) const;
+};
+
 // What a scenario can attach to: collision surfaces in contact with external bodies, and landmarks.
 struct LowerLimbShapes {
+  std::vector<LegFrames> legs;        // the legs built, right first
   std::vector<CollisionShape> flesh;  // skin surfaces of the segments (impactor contact)
   std::vector<CollisionShape> soles;  // heel and forefoot spheres (ground, plates, pedals)
   std::vector<Landmark> landmarks;    // hip, knee and ankle centres, tibial plateau, per leg
