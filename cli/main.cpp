@@ -23,6 +23,7 @@ int runScenario(const std::string& scenario, const std::string& outDir,
   log << "time step " << model->timeStep << " s, end time " << model->endTime << " s, bodies "
       << model->bodies.size() << ", force elements " << model->elements.size() << "\n";
   for (const auto& o : overrides) log << "override " << o << "\n";
+  for (const auto& n : model->notes) log << "note: " << n << "\n";
   Simulation sim(*model);
   sim.recorder().open(outDir + "/channels.csv");
   RunStatus status;

@@ -46,6 +46,9 @@ struct Model {
   std::vector<FrictionContactPair> frictionContacts;
   std::vector<std::unique_ptr<Probe>> probes;
   std::vector<HeadlineChannel> headlines;
+  // What the builder decided that a user should know (e.g. a muscle's tendon added to fit the
+  // geometry); written to run.log and summary.json.
+  std::vector<std::string> notes;
 
   int findBody(const std::string& body) const;  // -2 when absent
 };

@@ -70,13 +70,11 @@ Simulation::Simulation(const Model& model) : model_(model), sys_(makeInitialSyst
   recorder_.add(specs);
 
   // Initial energy: nothing dissipated, no work done yet.
-  double stored = 0.0;
   std::vector<double> copy = history_;
+  double stored = 0.0;
   {
     // Evaluate stored energy without applying forces to the bodies: apply, then clear the forces.
-    for (size_t i = 0; i < model_.elements.size(); ++i)
-      stored +=
-          model_.elements[i]->apply(*sys_, copy.data() + historyOffset_[i], context(i)).stored;
+    stored = applyElements(copy).stored;
     for (int b = 0; b < sys_->bodyCount(); ++b) {
       dBodySetForce(sys_->odeBody(b), 0, 0, 0);
       dBodySetTorque(sys_->odeBody(b), 0, 0, 0);
@@ -209,32 +207,45 @@ void Simulation::createContinuousState() {
   });
 }
 
+EnergyReport Simulation::applyElements(std::vector<double>& history) {
+  EnergyReport sum;
+  for (size_t i = 0; i < model_.elements.size(); ++i) {
+    EnergyReport r =
+        model_.elements[i]->apply(*sys_, history.data() + historyOffset_[i], context(i));
+    sum.stored += r.stored;
+    sum.dissipatedState += r.dissipatedState;
+    sum.dissipationPower += r.dissipationPower;
+    sum.inputPower += r.inputPower;
+  }
+  sum.inputPower += prescribedBodyPower();
+  return sum;
+}
+
 void Simulation::step() {
   const double h = model_.timeStep;
   createContactJoints();
-  double stored = 0.0, dissState = 0.0, dissPower = 0.0, inputPower = 0.0;
-  for (size_t i = 0; i < model_.elements.size(); ++i) {
-    EnergyReport r =
-        model_.elements[i]->apply(*sys_, history_.data() + historyOffset_[i], context(i));
-    stored += r.stored;
-    dissState += r.dissipatedState;
-    dissPower += r.dissipationPower;
-    inputPower += r.inputPower;
-  }
-  inputPower += prescribedBodyPower();
+  closeEnergyBalance(applyElements(history_));
   for (int b = 0; b < sys_->bodyCount(); ++b)
     v0_[b] = sys_->comVelocity(b), w0_[b] = sys_->angularVelocity(b);
-  // Stored energy of the state the forces were evaluated at (start of step): an O(h) lag that the
-  // balance tolerance covers.
-  energy_.stored = stored;
   dWorldStep(sys_->world(), h);
   continuous_->advance(time_ + h);  // with the history of this step's force evaluation
   time_ += h;
   ++steps_;
   if (!sys_->finite()) throw DivergenceError(time_, "a body state became NaN or infinite");
-  accountEnergy(dissState, dissPower, inputPower);
+  accountConstraintWork();
   sampleChannels();
   recorder_.updatePeaks(time_);
+}
+
+void Simulation::closeEnergyAtEnd() {
+  // The forces at the end state, evaluated on a copy of the history (no side effects), close the
+  // last interval of the balance.
+  std::vector<double> copy = history_;
+  closeEnergyBalance(applyElements(copy));
+  for (int b = 0; b < sys_->bodyCount(); ++b) {
+    dBodySetForce(sys_->odeBody(b), 0, 0, 0);
+    dBodySetTorque(sys_->odeBody(b), 0, 0, 0);
+  }
 }
 
 double Simulation::prescribedBodyPower() {
@@ -255,7 +266,34 @@ double Simulation::prescribedBodyPower() {
   return p;
 }
 
-void Simulation::accountEnergy(double dissState, double dissPower, double inputPower) {
+void Simulation::closeEnergyBalance(const EnergyReport& now) {
+  // The balance at the time the forces were just evaluated: kinetic and potential energy of that
+  // state, the elements' stored energy in it, and the element powers integrated over the interval
+  // that ends here by the trapezoidal rule (second order, like the kinetic energy of ODE's
+  // semi-implicit Euler step under a force held over the step).
+  const double h = model_.timeStep;
+  if (steps_ > 0 && lastClosedStep_ < steps_) {
+    energy_.dissipated += 0.5 * (lastPowers_.dissipationPower + now.dissipationPower) * h;
+    energy_.inputWork += 0.5 * (lastPowers_.inputPower + now.inputPower) * h;
+  }
+  lastPowers_ = now;
+  lastClosedStep_ = steps_;
+  energy_.stored = now.stored;
+  energy_.dissipatedState = now.dissipatedState;
+  energy_.kinetic = sys_->kineticEnergy();
+  energy_.gravity = sys_->gravityPotential();
+  double balance = energy_.error();
+  energyScale_ =
+      std::max(energyScale_, energy_.kinetic + energy_.stored + std::abs(energy_.inputWork) +
+                                 std::abs(energy_.constraintWork) + 1.0);
+  if (!std::isfinite(balance)) throw DivergenceError(time_, "energy became NaN");
+  if (balance > model_.energyTolerance * energyScale_)
+    throw DivergenceError(time_, "energy grew by " + std::to_string(balance) +
+                                     " J without a source (energy scale " +
+                                     std::to_string(energyScale_) + " J); try a smaller time step");
+}
+
+void Simulation::accountConstraintWork() {
   const double h = model_.timeStep;
   // Work of a joint's constraint wrench on the dynamic bodies over the step, with the velocities
   // averaged over the step.
@@ -280,20 +318,6 @@ void Simulation::accountEnergy(double dissState, double dissPower, double inputP
     const dReal* f = contactFeedback_[i].f1;  // on body a: the normal and friction force
     contactForce_[contactPair_[i]] += Vec3(f[0], f[1], f[2]).dot(contactNormal_[i]);
   }
-  energy_.dissipated += dissPower * h;
-  energy_.inputWork += inputPower * h;
-  energy_.dissipatedState = dissState;
-  energy_.kinetic = sys_->kineticEnergy();
-  energy_.gravity = sys_->gravityPotential();
-  double balance = energy_.error();
-  energyScale_ =
-      std::max(energyScale_, energy_.kinetic + energy_.stored + std::abs(energy_.inputWork) +
-                                 std::abs(energy_.constraintWork) + 1.0);
-  if (!std::isfinite(balance)) throw DivergenceError(time_, "energy became NaN");
-  if (balance > model_.energyTolerance * energyScale_)
-    throw DivergenceError(time_, "energy grew by " + std::to_string(balance) +
-                                     " J without a source (energy scale " +
-                                     std::to_string(energyScale_) + " J); try a smaller time step");
 }
 
 void Simulation::sampleChannels() {
@@ -328,6 +352,7 @@ void Simulation::run(const std::function<void(double)>& progress) {
     if (steps_ % every == 0 || steps_ == total) recorder_.writeRow(time_);
     if (progress && steps_ % 1000 == 0) progress(time_);
   }
+  closeEnergyAtEnd();
 }
 
 std::vector<ElementEvent> Simulation::events() const {

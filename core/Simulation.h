@@ -43,8 +43,10 @@ class Simulation {
   ChannelRecorder& recorder() { return recorder_; }
   const ChannelRecorder& recorder() const { return recorder_; }
 
-  // Advances one fixed step. Throws DivergenceError on NaN or energy growth.
+  // Advances one fixed step. Throws DivergenceError on NaN or energy growth. The energy balance
+  // is closed at the start of each step (the state at time() - h after it); run() closes the last.
   void step();
+  void closeEnergyAtEnd();
   // Runs to the model's end time, writing channels at the output interval when the recorder is
   // open. progress(t), when given, is called every 1000 steps.
   void run(const std::function<void(double)>& progress = {});
@@ -61,7 +63,9 @@ class Simulation {
   StepContext context(size_t element) const;
   void createContactJoints();
   void sampleChannels();
-  void accountEnergy(double dissState, double dissPower, double inputPower);
+  EnergyReport applyElements(std::vector<double>& history);
+  void closeEnergyBalance(const EnergyReport& now);
+  void accountConstraintWork();
   double prescribedBodyPower();
 
   const Model& model_;
@@ -83,6 +87,8 @@ class Simulation {
   ChannelRecorder recorder_;
   std::vector<int> channelOffset_;  // per element, then per probe
   EnergyBalance energy_;
+  EnergyReport lastPowers_;  // element powers at the last closed time of the balance
+  long lastClosedStep_ = -1;
   double energyScale_ = 0.0;
   double time_ = 0.0;
   long steps_ = 0;

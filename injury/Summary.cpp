@@ -66,6 +66,7 @@ void writeSummary(const Simulation& sim, const RunStatus& status, const std::str
         .push_back({{"element", e.element}, {"event", e.what}, {"time_s", e.time}});
   j["ligament_failures"] = failures;
   j["reflexes"] = reflexes;
+  j["model_notes"] = sim.model().notes;
   const EnergyBalance& e = sim.energy();
   j["energy_J"] = {{"kinetic", e.kinetic},
                    {"gravity", e.gravity},

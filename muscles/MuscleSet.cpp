@@ -1,5 +1,6 @@
 #include "muscles/MuscleSet.h"
 
+#include <cstdio>
 #include <sstream>
 
 #include "core/Error.h"
@@ -19,9 +20,9 @@ CsvTable table(const std::string& set) {
   return CsvTable(embeddedFile(fileOf(set)), fileOf(set));
 }
 
-// "femur:0.01 -0.2 0.03;patella:..." -> path points on one leg.
-FibrePath parsePath(const CsvTable& t, size_t row, const LegFrames& leg) {
-  std::vector<PathPoint> points;
+// "femur:0.01 -0.2 0.03;patella:..." -> (frame, point) in the unscaled data frames.
+std::vector<std::pair<std::string, Vec3>> parsePath(const CsvTable& t, size_t row) {
+  std::vector<std::pair<std::string, Vec3>> points;
   std::stringstream ss(t.text(row, "path"));
   for (std::string item; std::getline(ss, item, ';');) {
     auto colon = item.find(':');
@@ -30,14 +31,57 @@ FibrePath parsePath(const CsvTable& t, size_t row, const LegFrames& leg) {
     std::istringstream xyz(item.substr(colon + 1));
     Vec3 p;
     if (!(xyz >> p.x() >> p.y() >> p.z())) t.fail(row, "path", "bad point '" + item + "'");
+    points.emplace_back(item.substr(0, colon), p);
+  }
+  if (points.size() < 2) t.fail(row, "path", "a path needs an origin and an insertion");
+  return points;
+}
+
+FibrePath onLeg(const CsvTable& t, size_t row, const LegFrames& leg,
+                const std::vector<std::pair<std::string, Vec3>>& data) {
+  std::vector<PathPoint> points;
+  for (const auto& [frame, p] : data) {
     try {
-      points.push_back(leg.point(item.substr(0, colon), p));
+      points.push_back(leg.point(frame, p));
     } catch (const InputError& e) {
       t.fail(row, "path", e.what());
     }
   }
-  if (points.size() < 2) t.fail(row, "path", "a path needs an origin and an insertion");
   return FibrePath(std::move(points));
+}
+
+// Path length with every joint at 0, the posture the source model's lengths refer to.
+double neutralLength(const LegFrames& leg, const std::vector<std::pair<std::string, Vec3>>& data) {
+  double l = 0.0;
+  for (size_t i = 1; i < data.size(); ++i)
+    l += (leg.neutralPosition(data[i].first, data[i].second) -
+          leg.neutralPosition(data[i - 1].first, data[i - 1].second))
+             .norm();
+  return l;
+}
+
+// Soni's Hill bars have no tendon and rest at the length between their ends in the initial
+// posture, with L_opt at 100-120 % of that rest length (literature.md §1). On our paths (Rajagopal
+// and gait2392 geometry, not Soni's) a few bars would start far from that range; then: a bar longer
+// than L_opt gets the excess as an inextensible tendon (the tensor fasciae latae's path runs on
+// down the iliotibial band), a bar shorter than L_opt / 1.2 has L_opt = 1.2 x rest length. Both are
+// noted.
+void fitBarToPath(HillMuscleParams& p, double rest, std::vector<std::string>& notes) {
+  char note[200];
+  if (rest > p.optimalLength) {
+    p.tendonSlackLength = rest - p.optimalLength;
+    std::snprintf(note, sizeof note,
+                  "%s: path %.0f mm at rest is longer than L_opt %.0f mm: %.0f mm of it is tendon",
+                  p.name.c_str(), rest * 1e3, p.optimalLength * 1e3, p.tendonSlackLength * 1e3);
+    notes.push_back(note);
+  } else if (rest < p.optimalLength / 1.2) {
+    std::snprintf(
+        note, sizeof note,
+        "%s: path %.0f mm at rest is below L_opt / 1.2 (L_opt %.0f mm): L_opt = 1.2 x rest",
+        p.name.c_str(), rest * 1e3, p.optimalLength * 1e3);
+    notes.push_back(note);
+    p.optimalLength = 1.2 * rest;
+  }
 }
 
 // Quiet-standing activation of a set-B muscle: its set-A namesake's N_a (Soni 2006), or the common
@@ -77,18 +121,24 @@ void addMuscleSet(const MuscleSetOptions& o, const LowerLimbShapes& shapes, Mode
     for (size_t r = 0; r < t.rows(); ++r) known = known || t.text(r, "name") == name;
     if (!known) throw InputError("no muscle \"" + name + "\" in the set " + o.set);
   }
+  auto initial = makeInitialSystem(model);  // the initial posture: rest lengths of the bars
   for (const LegFrames& leg : shapes.legs) {
     for (size_t r = 0; r < t.rows(); ++r) {
       const std::string name = t.text(r, "name");
+      auto data = parsePath(t, r);
       HillMuscleParams p;
       p.name = leg.prefix + name;
-      p.path = parsePath(t, r, leg);
+      p.path = onLeg(t, r, leg, data);
       p.maxForce = t.number(r, "f_max_N");
-      // Lengths scale with the leg (the thigh's scale for thigh and hip muscles would do as
-      // well; the knee's is the mean of thigh and shank).
-      p.optimalLength = t.number(r, "l_opt_m") * leg.sKnee;
-      if (!bars) {
-        p.tendonSlackLength = t.number(r, "l_tendon_slack_m") * leg.sKnee;
+      p.optimalLength = t.number(r, "l_opt_m");
+      if (bars) {
+        fitBarToPath(p, p.path.length(*initial), model.notes);
+      } else {
+        // OpenSim's scaling: fibre and tendon lengths follow the path length in the reference
+        // posture, so each fibre keeps the operating point it had in the source model.
+        double scale = neutralLength(leg, data) / t.number(r, "source_path_length_m");
+        p.optimalLength *= scale;
+        p.tendonSlackLength = t.number(r, "l_tendon_slack_m") * scale;
         p.pennation = t.number(r, "pennation_deg") * kDeg;
       }
       p.maxVelocity = wintersMaxVelocity(p.optimalLength, o.fastFibreFraction);

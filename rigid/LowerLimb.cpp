@@ -234,6 +234,8 @@ class LegBuilder {
     f.sFemur = sFemur_, f.sTibia = sTibia_, f.sKnee = sKnee_, f.sFoot = sFoot_;
     f.kneeInFemur = knee_F_;
     f.ankleInTibia = ankle_T_;
+    f.hipInPelvis = hip_P_;
+    f.patellaAtExtension = mirror(kPatellaInKnee * sKnee_, s_.z);
     f.cuts = o_.boneCuts;
     shapes_.legs.push_back(f);
   }
@@ -452,6 +454,16 @@ PathPoint LegFrames::point(const std::string& frame, const Vec3& p) const {
   }
   throw InputError("unknown model frame '" + frame +
                    "' (expected pelvis, femur, tibia, patella or foot)");
+}
+
+Vec3 LegFrames::neutralPosition(const std::string& frame, const Vec3& p) const {
+  // With every joint at 0 all segment frames share the femur's axes.
+  if (frame == "pelvis") return mirror(p * sKnee, z) - hipInPelvis;
+  if (frame == "femur") return mirror(p * sFemur, z);
+  if (frame == "tibia") return kneeInFemur + mirror(p * sTibia, z);
+  if (frame == "patella") return kneeInFemur + patellaAtExtension + mirror(p * sKnee, z);
+  if (frame == "foot") return kneeInFemur + ankleInTibia + mirror(p * sFoot, z);
+  return point(frame, p).p_B;  // throws for an unknown frame
 }
 
 std::vector<std::string> kneeLigamentNames() {

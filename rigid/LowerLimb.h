@@ -57,11 +57,15 @@ struct LegFrames {
   int femur[3]{}, tibia[3]{}, patella = 0, foot = 0;
   double sFemur = 1, sTibia = 1, sKnee = 1, sFoot = 1;  // segment scale factors
   Vec3 kneeInFemur, ankleInTibia;                       // scaled, in the femur and tibia frames
+  Vec3 hipInPelvis, patellaAtExtension;                 // scaled; the patella from the knee
   std::array<double, 2> cuts{0.2, 0.8};                 // long-bone piece boundaries
   // The body and body-frame point of a data point in frame "pelvis", "femur", "tibia", "patella"
   // or "foot"; femur and tibia points go to the piece (proximal, shaft, distal) that holds them.
   // Throws InputError for an unknown frame or a pelvis point when there is no pelvis.
   PathPoint point(const std::string& frame, const Vec3& p) const;
+  // Where that data point is with every joint at 0 (the reference posture of the data), in the
+  // femur frame: for lengths of paths in the model's own reference posture.
+  Vec3 neutralPosition(const std::string& frame, const Vec3& p) const;
 };
 
 // What a scenario can attach to: collision surfaces in contact with external bodies, and landmarks.

@@ -521,6 +521,7 @@ def header_frames(mp):
 
 
 def cmd_sets(ref, out_dir):
+    leg = RajagopalLeg(ref)
     mp = Mapping(ref)
     os.makedirs(os.path.join(out_dir, "data", "muscles"), exist_ok=True)
     rep = []
@@ -614,9 +615,14 @@ def cmd_sets(ref, out_dir):
         m = ref.rm[src]
         pts = map_path(ref, mp, "raj", src)
         pen = math.degrees(float(m["pennation_angle_rad"]))
+        # The musculotendon length in Rajagopal's own frames with every coordinate at 0: the
+        # builder scales l_opt and l_tendon_slack by our path length over this one, as OpenSim's
+        # scaling keeps the fibre's operating point.
+        source_length = leg.length(ref.rp[src], {})
         rows.append([ours, fmt(pcsa), fmt(fmax), fmt(float(m["optimal_fiber_length_m"])),
                      f"{float(m['tendon_slack_length_m']):.6f}", f"{pen:.3f}",
-                     "Rajagopal2016:" + src, wraps(ref, "raj", src), path_text(pts)])
+                     f"{source_length:.6f}", "Rajagopal2016:" + src, wraps(ref, "raj", src),
+                     path_text(pts)])
         rep.append(("B", ours, src, len(pts), neutral_length(pts),
                     float(m["optimal_fiber_length_m"]) + float(m["tendon_slack_length_m"])))
     assert len({r[0] for r in rows}) == 22
@@ -647,7 +653,10 @@ def cmd_sets(ref, out_dir):
             " path (0.13 m here) is much shorter than",
             "#   l_opt + l_tendon_slack (0.18 m); see the tool's report for every muscle.",
             "# Columns: name; pcsa_mm2; f_max_N (N); l_opt_m; l_tendon_slack_m; pennation_deg; "
-            "path_source (model:muscle); wrap = the Rajagopal wrap",
+            "source_path_length_m = the path's straight-segment length in",
+            "#   Rajagopal's own frames with all coordinates at 0 (the builder scales l_opt and "
+            "l_tendon_slack by our neutral length over it);",
+            "#   path_source (model:muscle); wrap = the Rajagopal wrap",
             "# objects of that muscle, which this straight-segment path LACKS ('none' if none); path "
             "= origin;via points...;insertion, each",
             "# 'body:x y z' (m), body in pelvis, femur, tibia, patella, foot.",
@@ -657,7 +666,7 @@ def cmd_sets(ref, out_dir):
             fh.write(l + "\n")
         w = csv.writer(fh, lineterminator="\n")
         w.writerow(["name", "pcsa_mm2", "f_max_N", "l_opt_m", "l_tendon_slack_m", "pennation_deg",
-                    "path_source", "wrap", "path"])
+                    "source_path_length_m", "path_source", "wrap", "path"])
         for r in rows:
             assert not any("," in c or '"' in c for c in r), r
             w.writerow(r)

@@ -53,7 +53,7 @@ std::vector<std::vector<double>> simulate() {
 
 TEST(Regression, KajzerShear20kmhChannels) {
   auto rows = simulate();
-  if (std::getenv("LEGSIM_UPDATE_REGRESSION")) {
+  if (const char* u = std::getenv("LEGSIM_UPDATE_REGRESSION"); u && std::string(u) == "1") {
     std::ofstream out(kReference);
     out << "# Regression reference of tests/regression/test_kajzer_shear_20kmh.cpp, SI units.\n"
         << "time";

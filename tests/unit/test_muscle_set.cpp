@@ -1,0 +1,91 @@
+// Building the shipped muscle sets onto the model from a scenario's [muscles] table.
+#include <gtest/gtest.h>
+
+#include "core/Error.h"
+#include "input/Scenario.h"
+#include "muscles/HillMuscle.h"
+
+using namespace legsim;
+
+namespace {
+std::string scenario(const std::string& set, const std::string& state, bool pelvis = true) {
+  return std::string(R"([simulation]
+name = "muscles"
+end_time = "1 ms"
+time_step = "0.1 ms"
+[model]
+legs = "both"
+pelvis = )") +
+         (pelvis ? "true" : "false") + R"(
+upper_body = false
+[muscles]
+set = ")" +
+         set + R"("
+state = ")" +
+         state + "\"\n";
+}
+
+std::vector<const HillMuscle*> muscles(const Model& m) {
+  std::vector<const HillMuscle*> out;
+  for (const auto& e : m.elements)
+    if (auto* h = dynamic_cast<const HillMuscle*>(e.get())) out.push_back(h);
+  return out;
+}
+
+std::string errorOf(const std::string& text, const std::vector<std::string>& sets = {}) {
+  try {
+    loadScenario(text, "muscles.toml", sets);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(MuscleSet, SetAGivesFortyMusclesPerLegWithTheStateActivations) {
+  auto m = loadScenario(scenario("soni2006_set_a", "S1"), "muscles.toml");
+  auto all = muscles(*m);
+  ASSERT_EQ(all.size(), 80u);
+  for (const HillMuscle* h : all) {
+    const auto& p = h->params();
+    EXPECT_TRUE(p.reflex.enabled) << p.name;  // S1: reflex on
+    if (p.name == "right.soleus") {
+      EXPECT_DOUBLE_EQ(p.initialActivation, 1.0);  // Soni 2006 N_a
+    }
+    if (p.name == "left.vastus_lateralis") {
+      EXPECT_DOUBLE_EQ(p.initialActivation, 0.1);
+      EXPECT_DOUBLE_EQ(p.maxForce, 1243.0);
+    }
+  }
+  // The tensor fasciae latae's path runs on down the iliotibial band: that part became tendon.
+  bool noted = false;
+  for (const auto& n : m->notes) noted = noted || n.find("right.tensor_fasciae_latae") == 0;
+  EXPECT_TRUE(noted);
+  auto cadaver = loadScenario(scenario("soni2006_set_a", "S3"), "muscles.toml");
+  for (const HillMuscle* h : muscles(*cadaver)) {
+    EXPECT_DOUBLE_EQ(h->params().initialActivation, 0.005);
+    EXPECT_FALSE(h->params().reflex.enabled);
+  }
+}
+
+TEST(MuscleSet, SetBKeepsTheSourceOperatingPoint) {
+  auto m = loadScenario(scenario("mo2018_set_b", "S2"), "muscles.toml");
+  auto all = muscles(*m);
+  ASSERT_EQ(all.size(), 44u);
+  for (const HillMuscle* h : all) {
+    EXPECT_DOUBLE_EQ(h->params().initialActivation, 1.0);  // S2 bracing
+    EXPECT_GT(h->params().tendonSlackLength, 0.0);
+  }
+}
+
+TEST(MuscleSet, ErrorsNameTheProblem) {
+  EXPECT_NE(errorOf(scenario("soni2006_set_a", "S1", false)).find("needs the pelvis"),
+            std::string::npos);
+  EXPECT_NE(errorOf(scenario("set_c", "S1")).find("muscles.set: expected one of"),
+            std::string::npos);
+  EXPECT_NE(errorOf(scenario("soni2006_set_a", "S4")).find("muscles.state"), std::string::npos);
+  std::string profile = scenario("soni2006_set_a", "S1") +
+                        "[[muscles.profiles]]\nmuscle = \"tibialis_anterio\"\n"
+                        "time = \"0 10 ms\"\nexcitation = \"0.9 0.5\"\n";
+  EXPECT_NE(errorOf(profile).find("muscles.profiles[0].muscle"), std::string::npos);
+}
