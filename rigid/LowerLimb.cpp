@@ -6,6 +6,7 @@
 
 #include "core/Error.h"
 #include "injury/KneeMeasures.h"
+#include "input/CsvTable.h"
 #include "input/Embedded.h"
 #include "rigid/ArticularBushing.h"
 #include "rigid/JointCapsule.h"
@@ -241,32 +242,24 @@ class LegBuilder {
   }
 
   void addKneeLigaments() {
-    std::istringstream in(embeddedFile("data/knee/lenhart2015_bundles.csv"));
+    const std::string file = "data/knee/lenhart2015_bundles.csv";
+    CsvTable t(embeddedFile(file), file);
     std::map<std::string, std::vector<LigamentFibreParams>> groups;
     std::vector<std::string> order;
-    std::string line;
-    bool header = true;
-    while (std::getline(in, line)) {
-      if (line.empty() || line[0] == '#') continue;
-      if (header) {
-        header = false;
-        continue;
-      }
-      std::vector<std::string> c;
-      std::stringstream ss(line);
-      for (std::string cell; std::getline(ss, cell, ',');) c.push_back(cell);
-      LEGSIM_ASSERT(c.size() == 12, "data/knee/lenhart2015_bundles.csv: bad row " + line);
-      const std::string& lig = c[0];
+    auto point = [&](size_t r, const char* body, const char* x, const char* y, const char* z) {
+      return kneePoint(t.text(r, body), Vec3(t.number(r, x), t.number(r, y), t.number(r, z)));
+    };
+    for (size_t r = 0; r < t.rows(); ++r) {
+      const std::string& lig = t.text(r, "ligament");
       LigamentOverride ov;
       if (auto it = o_.ligaments.find(lig); it != o_.ligaments.end()) ov = it->second;
       LigamentFibreParams f;
-      f.name = c[1];
-      f.stiffness = std::stod(c[2]) * ov.stiffnessScale;
-      f.slackLength = std::stod(c[3]) * sKnee_;
+      f.name = t.text(r, "bundle");
+      f.stiffness = t.number(r, "stiffness_N_per_strain") * ov.stiffnessScale;
+      f.slackLength = t.number(r, "slack_length_m") * sKnee_;
       f.failureStrain = ov.failureStrain;  // < 0: the default, set below once the group is read
-      f.path =
-          FibrePath({kneePoint(c[4], Vec3(std::stod(c[5]), std::stod(c[6]), std::stod(c[7]))),
-                     kneePoint(c[8], Vec3(std::stod(c[9]), std::stod(c[10]), std::stod(c[11])))});
+      f.path = FibrePath(
+          {point(r, "body1", "x1_m", "y1_m", "z1_m"), point(r, "body2", "x2_m", "y2_m", "z2_m")});
       if (!groups.count(lig)) order.push_back(lig);
       groups[lig].push_back(std::move(f));
     }

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/Simulation.h"
+#include "input/CsvTable.h"
 #include "input/Scenario.h"
 #include "muscles/HillMuscle.h"
 
@@ -48,22 +49,16 @@ struct Reference {
 };
 
 std::vector<Reference> references() {
-  std::ifstream in(std::string(LEGSIM_SOURCE_DIR) +
-                   "/tests/validation/data/rajagopal2016_moment_arms.csv");
+  const std::string file =
+      std::string(LEGSIM_SOURCE_DIR) + "/tests/validation/data/rajagopal2016_moment_arms.csv";
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  CsvTable t(text.str(), file);
   std::vector<Reference> out;
-  std::string line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (header) {
-      header = false;
-      continue;
-    }
-    std::stringstream ss(line);
-    std::vector<std::string> c;
-    for (std::string cell; std::getline(ss, cell, ',');) c.push_back(cell);
-    out.push_back({c[1], c[2], std::stod(c[3]), std::stod(c[5])});
-  }
+  for (size_t r = 0; r < t.rows(); ++r)
+    out.push_back({t.text(r, "name"), t.text(r, "coordinate"), t.number(r, "angle_deg"),
+                   t.number(r, "moment_arm_m")});
   return out;
 }
 
