@@ -24,6 +24,9 @@ int runScenario(const std::string& scenario, const std::string& outDir,
       << model->bodies.size() << ", force elements " << model->elements.size() << "\n";
   for (const auto& o : overrides) log << "override " << o << "\n";
   for (const auto& n : model->notes) log << "note: " << n << "\n";
+  if (!model->notes.empty())
+    std::cerr << "legsim: " << model->notes.size() << " model note(s) in " << outDir
+              << "/run.log\n";
   Simulation sim(*model);
   sim.recorder().open(outDir + "/channels.csv");
   RunStatus status;

@@ -112,6 +112,27 @@ std::vector<std::string> musclesOf(const std::string& set) {
   return names;
 }
 
+// With an inextensible tendon the force-velocity curve acts on the bodies as a damper of
+// c = A F_l F_max (dF_v/dV_n = 5 at isometric) / V_max, integrated explicitly by the rigid step:
+// stable while h < 2 m / c for the lightest body on the path. Noted when the step is too long.
+void checkForceVelocityStability(const HillMuscleParams& p, const Model& model,
+                                 std::vector<std::string>& notes) {
+  double lightest = 1e9;
+  for (const auto& q : p.path.points())
+    if (q.body >= 0) lightest = std::min(lightest, model.bodies[q.body].inertia.mass);
+  double a = std::max(p.initialActivation, p.reflex.enabled ? p.reflex.excitation : 0.0);
+  double c = a * p.maxForce * 5.0 / p.maxVelocity;
+  double limit = 2.0 * lightest / c;
+  if (model.timeStep < limit) return;
+  char note[240];
+  std::snprintf(
+      note, sizeof note,
+      "%s: the time step %.3g ms exceeds %.3g ms, the stability limit of its force-velocity "
+      "damping (%.0f N*s/m on a %.3g kg body); expect divergence, use a shorter step",
+      p.name.c_str(), model.timeStep * 1e3, limit * 1e3, c, lightest);
+  notes.push_back(note);
+}
+
 void addMuscleSet(const MuscleSetOptions& o, const LowerLimbShapes& shapes, Model& model) {
   CsvTable t = table(o.set);
   CsvTable setA = table("soni2006_set_a");
@@ -159,6 +180,7 @@ void addMuscleSet(const MuscleSetOptions& o, const LowerLimbShapes& shapes, Mode
         p.profile = it->second;
         p.initialActivation = it->second.at(0.0);
       }
+      checkForceVelocityStability(p, model, model.notes);
       model.elements.push_back(std::make_unique<HillMuscle>(p));
     }
   }

@@ -89,3 +89,14 @@ TEST(MuscleSet, ErrorsNameTheProblem) {
                         "time = \"0 10 ms\"\nexcitation = \"0.9 0.5\"\n";
   EXPECT_NE(errorOf(profile).find("muscles.profiles[0].muscle"), std::string::npos);
 }
+
+TEST(MuscleSet, NotesWhenTheStepIsTooLongForTheForceVelocityDamping) {
+  // Vasti at full activation on the 88 g patella: stable below about 57 us (explicit damping).
+  auto coarse = loadScenario(scenario("soni2006_set_a", "S2"), "muscles.toml");
+  int notes = 0;
+  for (const auto& n : coarse->notes) notes += n.find("stability limit") != std::string::npos;
+  EXPECT_GE(notes, 3);
+  auto fine = loadScenario(scenario("soni2006_set_a", "S2"), "muscles.toml",
+                           {"simulation.time_step=\"0.025 ms\""});
+  for (const auto& n : fine->notes) EXPECT_EQ(n.find("stability limit"), std::string::npos) << n;
+}
