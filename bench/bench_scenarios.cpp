@@ -26,6 +26,42 @@ BENCHMARK(BM_PedestrianAtAnkle)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 void BM_KajzerShear20(benchmark::State& s) { runCase(s, "kajzer_shear_20kmh"); }
 BENCHMARK(BM_KajzerShear20)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
+void BM_PedestrianBelowKneeS1(benchmark::State& s) { runCase(s, "pedestrian_below_knee_s1"); }
+BENCHMARK(BM_PedestrianBelowKneeS1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// All 80 Hill muscles of both legs (set A): path kinematics, the Hill laws and the forces on the
+// bodies, per evaluation (one per step).
+void BM_MusclesBothLegsPerStep(benchmark::State& state) {
+  auto model = legsim::loadScenario(R"([simulation]
+name = "muscles"
+end_time = "1 ms"
+time_step = "0.025 ms"
+[model]
+legs = "both"
+[muscles]
+set = "soni2006_set_a"
+state = "S1"
+)",
+                                    "bench.toml");
+  auto sys = legsim::makeInitialSystem(*model);
+  std::vector<const legsim::ForceElement*> muscles;
+  std::vector<std::vector<double>> history;
+  for (const auto& e : model->elements)
+    if (e->stateSize() == 1) {
+      muscles.push_back(e.get());
+      history.emplace_back(e->historySize());
+      e->initHistory(*sys, history.back().data());
+    }
+  double a = 0.3;
+  for (auto _ : state) {
+    for (size_t i = 0; i < muscles.size(); ++i)
+      benchmark::DoNotOptimize(
+          muscles[i]->apply(*sys, history[i].data(), legsim::StepContext{0.0, 2.5e-5, &a}));
+  }
+  state.counters["muscles"] = static_cast<double>(muscles.size());
+}
+BENCHMARK(BM_MusclesBothLegsPerStep)->Unit(benchmark::kMicrosecond);
+
 void BM_ModelBuild(benchmark::State& state) {
   for (auto _ : state)
     benchmark::DoNotOptimize(legsim::loadScenarioFile("pedestrian_below_knee_passive"));
