@@ -64,6 +64,7 @@ add_library(legsim_lib STATIC
   rigid/Fixtures.cpp
   muscles/HillMuscle.cpp
   muscles/MuscleSet.cpp
+  muscles/StandingBalance.cpp
   injury/KneeMeasures.cpp
   injury/Summary.cpp
   input/TomlReader.cpp

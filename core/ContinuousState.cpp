@@ -40,6 +40,7 @@ ContinuousState::ContinuousState(std::vector<double> y0, Rhs rhs, double relTol,
   ERKStepSetUserData(ark_->mem, &rhs_);
   ERKStepSStolerances(ark_->mem, relTol, absTol);
   ERKStepSetMaxNumSteps(ark_->mem, 100000);
+  ERKStepSetMaxErrTestFails(ark_->mem, 20);
 }
 
 ContinuousState::~ContinuousState() = default;

@@ -94,14 +94,29 @@ int bodyIndex(const Model& m, const TomlReader& r, const std::string& key) {
 }
 
 // Shifts the whole model so that the lowest sole point touches the plane y = height.
-void standOnGround(Model& m, const LowerLimbShapes& shapes, double height) {
+// Puts the model on the ground with the soles already carrying its weight and the downward loads
+// (shared equally by the sole points, each a spring of stiffness k), so that a standing case does
+// not start with a drop onto unloaded soles.
+void standOnGround(Model& m, const LowerLimbShapes& shapes, double height, double k,
+                   double downwardLoad) {
   if (shapes.soles.empty()) return;
-  double lowest = 1e9;
+  double lowest = 1e9, weight = downwardLoad;
   for (const auto& s : shapes.soles) {
     const BodySpec& b = m.bodies[s.body];
     lowest = std::min(lowest, (b.p_WB + b.R_WB * s.p_BS).y() - s.boundingRadius);
   }
-  for (auto& b : m.bodies) b.p_WB.y() += height - lowest;
+  for (const auto& b : m.bodies) weight -= b.inertia.mass * m.gravity.y();
+  double sink = std::max(0.0, weight) / (k * static_cast<double>(shapes.soles.size()));
+  for (auto& b : m.bodies) b.p_WB.y() += height - lowest - sink;
+}
+
+// The downward world-frame force of the scenario's loads, N (read ahead of the loads themselves).
+double downwardLoads(const TomlReader& root) {
+  double f = 0.0;
+  for (const auto& l : root.arrayOfTables("loads"))
+    if (l.choice("frame", {"world", "body"}, "world") == "world")
+      f -= std::min(0.0, l.vector("force", dim::force).y());
+  return f;
 }
 
 // Moves a free body back against its direction of travel until it clears every flesh shape, then
@@ -236,7 +251,9 @@ void readSurfaces(const TomlReader& root, Model& m, LowerLimbShapes& shapes) {
   };
   if (auto g = root.optionalTable("ground")) {
     double height = g->quantity("height", dim::length, 0.0);
-    if (g->boolean("stand_on", true)) standOnGround(m, shapes, height);
+    if (g->boolean("stand_on", true))
+      standOnGround(m, shapes, height, g->quantity("stiffness", dim::stiffness, 2e5),
+                    downwardLoads(root));
     addSurface(*g, "ground", Vec3::UnitY(), height);
   }
   for (const auto& p : root.arrayOfTables("plates")) {
@@ -361,6 +378,7 @@ void readMuscles(const TomlReader& t, Model& m, const LowerLimbShapes& shapes) {
   o.reflexExcitation = t.number("reflex_excitation", o.reflexExcitation);
   if (o.reflexExcitation < 0 || o.reflexExcitation > 1)
     t.fail("reflex_excitation", "must be between 0 and 1");
+  o.balanceStanding = t.boolean("standing_balance", true);
   o.fastFibreFraction = t.number("fast_fibre_fraction", o.fastFibreFraction);
   if (o.fastFibreFraction < 0 || o.fastFibreFraction > 1)
     t.fail("fast_fibre_fraction", "must be between 0 and 1");

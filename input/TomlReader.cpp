@@ -186,8 +186,17 @@ std::vector<TomlReader> TomlReader::arrayOfTables(const std::string& key) const 
   if (!n->is_array_of_tables()) fail(key, "expected an array of tables [[" + dotted(key) + "]]");
   int i = 0;
   for (const auto& e : *n->as_array()) {
-    children_->emplace_back(*e.as_table(), file_, dotted(key) + "[" + std::to_string(i++) + "]");
-    out.push_back(children_->back());
+    std::string path = dotted(key) + "[" + std::to_string(i++) + "]";
+    // Reading the same array twice must share the used-key sets, or finish() would report keys
+    // that the other reading used.
+    const TomlReader* known = nullptr;
+    for (const auto& c : *children_)
+      if (c.path_ == path) known = &c;
+    if (!known) {
+      children_->emplace_back(*e.as_table(), file_, path);
+      known = &children_->back();
+    }
+    out.push_back(*known);
   }
   return out;
 }

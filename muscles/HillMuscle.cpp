@@ -104,8 +104,11 @@ void HillMuscle::initHistory(const RigidSystem& sys, double* h) const {
 
 void HillMuscle::initState(const RigidSystem&, const double* h, double* y) const { y[0] = h[4]; }
 
-void HillMuscle::stateDerivative(double t, const double* y, const double* h, double* ydot) const {
-  double a = y[0], u = excitation(t, h);
+void HillMuscle::stateDerivative(double, const double* y, const double* h, double* ydot) const {
+  // The excitation is held over the rigid step (lock-step coupling): the value apply() evaluated at
+  // the step's start, so profile breaks and the reflex onset fall on step boundaries and the
+  // right-hand side is smooth inside each step.
+  double a = y[0], u = h[5];
   double tau =
       u > a ? p_.shape.tauActivation * (0.5 + 1.5 * a) : p_.shape.tauDeactivation / (0.5 + 1.5 * a);
   ydot[0] = (u - a) / tau;

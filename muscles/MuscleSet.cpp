@@ -6,6 +6,7 @@
 #include "core/Error.h"
 #include "input/CsvTable.h"
 #include "input/Embedded.h"
+#include "muscles/StandingBalance.h"
 
 namespace legsim {
 
@@ -133,6 +134,32 @@ void checkForceVelocityStability(const HillMuscleParams& p, const Model& model,
   notes.push_back(note);
 }
 
+// S1: the standing activations moved to the nearest static equilibrium (StandingBalance.h).
+void balance(const LegFrames& leg, std::vector<HillMuscleParams>& muscles, Model& model) {
+  std::vector<HillMuscleParams> standing;
+  for (const auto& p : muscles)
+    if (p.profile.time.empty()) standing.push_back(p);
+  BalanceResult b = balanceStanding(model, leg, standing);
+  char note[240];
+  std::snprintf(note, sizeof note,
+                "%sstanding activations balanced to static equilibrium (largest joint moment left "
+                "%.3g N*m%s); changed from N_a:",
+                leg.prefix.c_str(), b.residual, b.feasible ? "" : ", NOT balanced");
+  std::string text = note;
+  size_t k = 0;
+  for (auto& p : muscles) {
+    if (!p.profile.time.empty()) continue;
+    double a = b.activation[k++];
+    if (std::abs(a - p.initialActivation) > 0.005) {
+      std::snprintf(note, sizeof note, " %s %.3g->%.3g", p.name.c_str() + leg.prefix.size(),
+                    p.initialActivation, a);
+      text += note;
+    }
+    p.initialActivation = a;
+  }
+  model.notes.push_back(text);
+}
+
 void addMuscleSet(const MuscleSetOptions& o, const LowerLimbShapes& shapes, Model& model) {
   CsvTable t = table(o.set);
   CsvTable setA = table("soni2006_set_a");
@@ -144,6 +171,7 @@ void addMuscleSet(const MuscleSetOptions& o, const LowerLimbShapes& shapes, Mode
   }
   auto initial = makeInitialSystem(model);  // the initial posture: rest lengths of the bars
   for (const LegFrames& leg : shapes.legs) {
+    std::vector<HillMuscleParams> legMuscles;
     for (size_t r = 0; r < t.rows(); ++r) {
       const std::string name = t.text(r, "name");
       auto data = parsePath(t, r);
@@ -180,8 +208,12 @@ void addMuscleSet(const MuscleSetOptions& o, const LowerLimbShapes& shapes, Mode
         p.profile = it->second;
         p.initialActivation = it->second.at(0.0);
       }
+      legMuscles.push_back(std::move(p));
+    }
+    if (o.state == MuscleState::Unaware && o.balanceStanding) balance(leg, legMuscles, model);
+    for (auto& p : legMuscles) {
       checkForceVelocityStability(p, model, model.notes);
-      model.elements.push_back(std::make_unique<HillMuscle>(p));
+      model.elements.push_back(std::make_unique<HillMuscle>(std::move(p)));
     }
   }
 }

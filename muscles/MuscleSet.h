@@ -24,6 +24,8 @@ struct MuscleSetOptions {
   double reflexDelay = 0.020;           // s, Soni 2007
   double reflexExcitation = 1.0;
   double fastFibreFraction = 0.5;  // C_fast of Winters' V_max, the same for every muscle
+  // S1: move the standing activations N_a to the nearest static equilibrium (StandingBalance.h).
+  bool balanceStanding = true;
   // Per-muscle excitation tables (by the set's muscle name), replacing the state's level.
   std::map<std::string, ExcitationProfile> profiles;
 };

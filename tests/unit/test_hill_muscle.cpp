@@ -154,8 +154,9 @@ TEST(HillMuscle, StretchReflexFires20msAfterTheThresholdIsCrossed) {
 }
 
 TEST(HillMuscle, ActivationDynamicsFollowThelen2003) {
-  // An excitation step from 0.1 to 1 at 10 ms. Reference: the Thelen 2003 equation integrated here
-  // with RK4 at 1 us; the simulation's ARKODE integration must agree to 1e-4 at every step.
+  // An excitation step from 0.1 to 1 just after 10 ms. The excitation is held over each rigid step
+  // (lock-step), so the rise starts at the next step boundary, 10.1 ms. Reference: the Thelen 2003
+  // equation integrated here with RK4 at 1 us; ARKODE must agree to 1e-4 at every step.
   ReflexRig rig(0.0, 0.010);
   auto [trigger, a] = runReflex(rig);
   const HillShape& s = kShape;
@@ -164,12 +165,12 @@ TEST(HillMuscle, ActivationDynamicsFollowThelen2003) {
         u > act ? s.tauActivation * (0.5 + 1.5 * act) : s.tauDeactivation / (0.5 + 1.5 * act);
     return (u - act) / tau;
   };
-  double ref = 0.1, t = 0.010;
+  double ref = 0.1, t = 0.0101;
   const double dt = 1e-6;
   double worst = 0.0;
   // a[k] is the activation at the start of step k + 1, t = k * 0.1 ms: the value the muscle's force
   // of that step used (forces and continuous state advance in lock-step).
-  for (size_t k = 100; k < a.size(); ++k) {
+  for (size_t k = 101; k < a.size(); ++k) {
     double target = static_cast<double>(k) * 1e-4;
     while (t < target - 0.5 * dt) {
       double k1 = rate(ref, 1.0), k2 = rate(ref + 0.5 * dt * k1, 1.0),

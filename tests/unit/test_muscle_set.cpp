@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include "core/Error.h"
+#include "core/Simulation.h"
 #include "input/Scenario.h"
 #include "muscles/HillMuscle.h"
+#include "muscles/StandingBalance.h"
 
 using namespace legsim;
 
@@ -43,7 +45,8 @@ std::string errorOf(const std::string& text, const std::vector<std::string>& set
 }  // namespace
 
 TEST(MuscleSet, SetAGivesFortyMusclesPerLegWithTheStateActivations) {
-  auto m = loadScenario(scenario("soni2006_set_a", "S1"), "muscles.toml");
+  auto m = loadScenario(scenario("soni2006_set_a", "S1"), "muscles.toml",
+                        {"muscles.standing_balance=false"});  // Soni's N_a as published
   auto all = muscles(*m);
   ASSERT_EQ(all.size(), 80u);
   for (const HillMuscle* h : all) {
@@ -99,4 +102,51 @@ TEST(MuscleSet, NotesWhenTheStepIsTooLongForTheForceVelocityDamping) {
   auto fine = loadScenario(scenario("soni2006_set_a", "S2"), "muscles.toml",
                            {"simulation.time_step=\"0.025 ms\""});
   for (const auto& n : fine->notes) EXPECT_EQ(n.find("stability limit"), std::string::npos) << n;
+}
+
+TEST(MuscleSet, StandingActivationsAreBalancedAndBounded) {
+  // S1 by default moves N_a to the nearest static equilibrium about the joint axes.
+  auto m = loadScenario(scenario("soni2006_set_a", "S1"), "muscles.toml");
+  int balanced = 0;
+  for (const auto& n : m->notes)
+    if (n.find("standing activations balanced") != std::string::npos) {
+      ++balanced;
+      EXPECT_EQ(n.find("NOT balanced"), std::string::npos) << n;
+    }
+  EXPECT_EQ(balanced, 2);  // one note per leg
+  for (const HillMuscle* h : muscles(*m)) {
+    EXPECT_GE(h->params().initialActivation, 0.005) << h->params().name;
+    EXPECT_LE(h->params().initialActivation, 1.0) << h->params().name;
+  }
+}
+
+TEST(MuscleSet, BalancedStandingMomentsCancelAboutEveryJointAxis) {
+  // Independent of the solver: the moment arms times the muscle forces at the balanced activations.
+  auto m = loadScenario(scenario("soni2006_set_a", "S1"), "muscles.toml");
+  auto sys = makeInitialSystem(*m);
+  std::vector<HillMuscleParams> right;
+  for (const HillMuscle* h : muscles(*m))
+    if (h->params().name.rfind("right.", 0) == 0) right.push_back(h->params());
+  LowerLimbShapes shapes;  // the leg's frames, rebuilt the same way
+  Model again;
+  LowerLimbOptions o;
+  o.left = false;
+  o.upperBody = false;
+  shapes = buildLowerLimb(o, again);
+  auto r = momentArms(*m, shapes.legs[0], right);
+  for (size_t k = 0; k < r.size(); ++k) {
+    double moment = 0.0, scale = 0.0;
+    for (size_t j = 0; j < right.size(); ++j) {
+      HillMuscle muscle(right[j]);
+      double fibre = 0.0, cosAlpha = 0.0;
+      muscle.fibreGeometry(right[j].path.length(*sys), fibre, cosAlpha);
+      double l = fibre / right[j].optimalLength;
+      double f = right[j].maxForce * cosAlpha *
+                 (right[j].initialActivation * forceLength(l, right[j].shape.widthCsh) +
+                  passiveForce(l, right[j].shape));
+      moment += r[k][j] * f;
+      scale += std::abs(r[k][j] * f);
+    }
+    EXPECT_LT(std::abs(moment), 1e-6 * scale + 1e-9) << "joint axis " << k;
+  }
 }

@@ -1,0 +1,116 @@
+#include "muscles/StandingBalance.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+namespace legsim {
+
+namespace {
+
+// A joint axis of the leg: turning the bodies distal to it about the axis through the centre.
+struct JointAxis {
+  Vec3 centre, axis;
+  std::vector<int> distal;
+};
+
+std::vector<JointAxis> jointAxes(const RigidSystem& sys, const LegFrames& leg) {
+  std::vector<int> shank{leg.tibia[0], leg.tibia[1], leg.tibia[2], leg.foot};
+  std::vector<int> limb{leg.femur[0], leg.femur[1], leg.femur[2], leg.patella};
+  limb.insert(limb.end(), shank.begin(), shank.end());
+  Vec3 hip = sys.p_WB(leg.femur[0]);
+  Vec3 knee = sys.p_WB(leg.tibia[0]);
+  Vec3 ankle = sys.pointWorld(leg.tibia[2], leg.ankleInTibia);
+  Mat3 Rf = sys.R_WB(leg.femur[0]), Rt = sys.R_WB(leg.tibia[0]);
+  return {{hip, Rf.col(2), limb},        {hip, Rf.col(0), limb},   {hip, Rf.col(1), limb},
+          {knee, Rf.col(2), shank},      {knee, Rf.col(0), shank}, {ankle, Rt.col(2), {leg.foot}},
+          {ankle, Rt.col(0), {leg.foot}}};
+}
+
+double lengthTurned(RigidSystem& sys, const JointAxis& j, double angle, const FibrePath& path) {
+  Mat3 R = Eigen::AngleAxisd(angle, j.axis).toRotationMatrix();
+  std::vector<std::pair<Vec3, Mat3>> saved;
+  for (int b : j.distal) {
+    saved.emplace_back(sys.p_WB(b), sys.R_WB(b));
+    sys.setPose(b, j.centre + R * (sys.p_WB(b) - j.centre), R * sys.R_WB(b));
+  }
+  double l = path.length(sys);
+  for (size_t i = 0; i < j.distal.size(); ++i)
+    sys.setPose(j.distal[i], saved[i].first, saved[i].second);
+  return l;
+}
+
+}  // namespace
+
+std::vector<std::vector<double>> momentArms(const Model& model, const LegFrames& leg,
+                                            const std::vector<HillMuscleParams>& muscles) {
+  auto sys = makeInitialSystem(model);
+  auto axes = jointAxes(*sys, leg);
+  const double d = 1e-4;
+  std::vector<std::vector<double>> r(axes.size(), std::vector<double>(muscles.size()));
+  for (size_t k = 0; k < axes.size(); ++k)
+    for (size_t j = 0; j < muscles.size(); ++j)
+      r[k][j] = -(lengthTurned(*sys, axes[k], d, muscles[j].path) -
+                  lengthTurned(*sys, axes[k], -d, muscles[j].path)) /
+                (2 * d);
+  return r;
+}
+
+BalanceResult balanceStanding(const Model& model, const LegFrames& leg,
+                              const std::vector<HillMuscleParams>& muscles) {
+  auto sys = makeInitialSystem(model);
+  auto r = momentArms(model, leg, muscles);
+  const int n = static_cast<int>(muscles.size()), m = static_cast<int>(r.size());
+  // Path tension per unit activation (isometric) and the passive part, at the initial lengths.
+  Eigen::VectorXd active(n), passive(n), a0(n);
+  for (int j = 0; j < n; ++j) {
+    const HillMuscleParams& p = muscles[j];
+    HillMuscle muscle(p);
+    double fibre = 0.0, cosAlpha = 0.0;
+    muscle.fibreGeometry(p.path.length(*sys), fibre, cosAlpha);
+    double l = fibre / p.optimalLength;
+    active(j) = p.maxForce * forceLength(l, p.shape.widthCsh) * cosAlpha;
+    passive(j) = p.maxForce * passiveForce(l, p.shape) * cosAlpha;
+    a0(j) = p.initialActivation;
+  }
+  Eigen::MatrixXd R(m, n);
+  for (int k = 0; k < m; ++k)
+    for (int j = 0; j < n; ++j) R(k, j) = r[k][j];
+  Eigen::MatrixXd A = R * active.asDiagonal();
+  Eigen::VectorXd b = -R * passive;
+  const double lo = muscles.front().shape.minActivation, hi = 1.0;
+  // Active set: muscles held at a bound (X); the free ones (F) solve the equality-constrained
+  // least squares  min |a_F - a0_F|^2  s.t.  A_F a_F = b - A_X a_X,  a_F = a0_F + A_F^T lambda.
+  // The muscle furthest outside [lo, hi] is then fixed at its bound and the rest solved again
+  // (greedy: bounds are never released, which is enough for a balanced, nearby pattern).
+  std::vector<int> bound(n, 0);  // 0 free, -1 at lo, +1 at hi
+  Eigen::VectorXd a = a0;
+  for (int iter = 0; iter <= n; ++iter) {
+    Eigen::MatrixXd Af = A;
+    Eigen::VectorXd held = Eigen::VectorXd::Zero(n), start = a0;
+    for (int j = 0; j < n; ++j)
+      if (bound[j]) {
+        Af.col(j).setZero();
+        held(j) = bound[j] < 0 ? lo : hi;
+        start(j) = 0.0;
+      }
+    Eigen::VectorXd lambda =
+        (Af * Af.transpose()).completeOrthogonalDecomposition().solve(b - A * held - Af * start);
+    a = held + start + Af.transpose() * lambda;
+    int worst = -1;
+    double excess = 1e-12;
+    for (int j = 0; j < n; ++j) {
+      double e = std::max(lo - a(j), a(j) - hi);
+      if (!bound[j] && e > excess) excess = e, worst = j;
+    }
+    if (worst < 0) break;
+    bound[worst] = a(worst) < lo ? -1 : 1;
+  }
+  BalanceResult out;
+  out.activation.assign(a.data(), a.data() + n);
+  out.residual = (A * a - b).cwiseAbs().maxCoeff();
+  out.feasible = out.residual < 0.1;  // N*m
+  return out;
+}
+
+}  // namespace legsim

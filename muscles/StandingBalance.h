@@ -1,0 +1,33 @@
+#pragma once
+// Activations for quiet standing that are in static equilibrium. Soni 2006's quiet-standing levels
+// N_a (e.g. 1.0 in soleus and gastrocnemii, 0.1 in the vasti) are not balanced in this model's
+// geometry: the leg rocks back into plantarflexion and knee hyperextension. The balanced state is
+// the activation vector closest to N_a (least squares) whose muscle moments, with the passive
+// forces, cancel about each joint axis of the standing leg (hip flexion, adduction, rotation;
+// knee flexion and adduction; ankle dorsiflexion and inversion), within 0.005-1 (an active-set
+// solution of the bounded problem). Gravity and the load act close to the joint centres of the
+// upright leg and are left to the ligaments and contacts.
+#include <string>
+#include <vector>
+
+#include "core/Model.h"
+#include "muscles/HillMuscle.h"
+#include "rigid/LowerLimb.h"
+
+namespace legsim {
+
+struct BalanceResult {
+  std::vector<double> activation;  // per muscle, in the order given
+  double residual = 0.0;           // largest joint moment left, N*m
+  bool feasible = false;
+};
+
+// Moment arms (m) of the muscles about the leg's joint axes in the model's initial pose, by
+// turning the distal bodies by +-1e-4 rad: r = -dL/dq. Rows: joint axes, columns: muscles.
+std::vector<std::vector<double>> momentArms(const Model& model, const LegFrames& leg,
+                                            const std::vector<HillMuscleParams>& muscles);
+
+BalanceResult balanceStanding(const Model& model, const LegFrames& leg,
+                              const std::vector<HillMuscleParams>& muscles);
+
+}  // namespace legsim
