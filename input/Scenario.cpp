@@ -379,6 +379,10 @@ void readMuscles(const TomlReader& t, Model& m, const LowerLimbShapes& shapes) {
   if (o.reflexExcitation < 0 || o.reflexExcitation > 1)
     t.fail("reflex_excitation", "must be between 0 and 1");
   o.balanceStanding = t.boolean("standing_balance", true);
+  o.compliantTendons = t.choice("tendon", {"rigid", "compliant"}, "rigid") == "compliant";
+  o.tendonStrainAtMaxForce = t.number("tendon_strain_at_max_force", o.tendonStrainAtMaxForce);
+  if (o.tendonStrainAtMaxForce <= 0 || o.tendonStrainAtMaxForce > 0.2)
+    t.fail("tendon_strain_at_max_force", "expected a strain between 0 and 0.2, e.g. 0.049");
   o.fastFibreFraction = t.number("fast_fibre_fraction", o.fastFibreFraction);
   if (o.fastFibreFraction < 0 || o.fastFibreFraction > 1)
     t.fail("fast_fibre_fraction", "must be between 0 and 1");

@@ -66,11 +66,33 @@ double passiveEnergy(double l, const HillShape& s) {
   return ((e0 / k) * (std::exp(k * (l - 1.0) / e0) - 1.0) - (l - 1.0)) / (std::exp(k) - 1.0);
 }
 
+// Thelen 2003 eq. 6: an exponential toe up to 0.609 e_0 (F_T = 0.33 F_max there), then linear with
+// slope 1.712 / e_0, so that F_T = F_max near e_0.
+double tendonForce(double e, double e0) {
+  if (e <= 0.0) return 0.0;
+  const double kToe = 3.0, fToe = 0.33, eToe = 0.609 * e0, kLin = 1.712 / e0;
+  if (e <= eToe) return fToe / (std::exp(kToe) - 1.0) * (std::exp(kToe * e / eToe) - 1.0);
+  return kLin * (e - eToe) + fToe;
+}
+
+double tendonEnergy(double e, double e0) {
+  if (e <= 0.0) return 0.0;
+  const double kToe = 3.0, fToe = 0.33, eToe = 0.609 * e0, kLin = 1.712 / e0;
+  auto toe = [&](double x) {
+    return fToe / (std::exp(kToe) - 1.0) * ((eToe / kToe) * (std::exp(kToe * x / eToe) - 1.0) - x);
+  };
+  if (e <= eToe) return toe(e);
+  double d = e - eToe;
+  return toe(eToe) + fToe * d + 0.5 * kLin * d * d;
+}
+
 double wintersMaxVelocity(double restingFibreLength, double fastFibreFraction) {
   return (2.0 + 8.0 * fastFibreFraction) * restingFibreLength;
 }
 
 HillMuscle::HillMuscle(HillMuscleParams p) : ForceElement(p.name), p_(std::move(p)) {
+  LEGSIM_ASSERT(!p_.compliantTendon || p_.tendonSlackLength > 0,
+                "muscle " + p_.name + ": a compliant tendon needs a tendon slack length");
   LEGSIM_ASSERT(p_.maxForce > 0 && p_.optimalLength > 0 && p_.maxVelocity > 0,
                 "muscle " + p_.name + ": F_max, l_opt and V_max must be positive");
   LEGSIM_ASSERT(p_.profile.time.size() == p_.profile.excitation.size(),
@@ -91,20 +113,93 @@ double HillMuscle::excitation(double t, const double* h) const {
   return std::clamp(u, p_.shape.minActivation, 1.0);
 }
 
+double HillMuscle::cosPennation(double fibre) const {
+  double s = p_.optimalLength * std::sin(p_.pennation) / fibre;
+  return std::sqrt(std::max(0.0, 1.0 - s * s));
+}
+
+double HillMuscle::fibreVelocity(double pathLength, double fibre, double a) const {
+  const HillShape& s = p_.shape;
+  double cosAlpha = cosPennation(fibre);
+  double tendonLength = pathLength - fibre * cosAlpha;
+  double fT = tendonForce(tendonLength / p_.tendonSlackLength - 1.0, p_.tendonStrainAtMaxForce) *
+              p_.maxForce;
+  double l = fibre / p_.optimalLength;
+  double target = fT / std::max(cosAlpha, 1e-3) - passiveForce(l, s) * p_.maxForce;
+  double active = a * forceLength(l, s.widthCsh) * p_.maxForce;
+  // g(v) = active F_v(v) + damping v - target rises with v (strictly, thanks to the damper):
+  // Newton's method kept inside a bracket that bisection shrinks when a step leaves it.
+  const double vm = p_.maxVelocity, c = s.damping * p_.maxForce / vm;
+  auto g = [&](double v) { return active * forceVelocity(v / vm, s) + c * v - target; };
+  auto slope = [&](double v) {
+    double x = v / vm, d = 0.0;
+    if (x > -1.0 && x <= 0.0) d = s.cShort * (s.cShort + 1.0) / ((s.cShort - x) * (s.cShort - x));
+    if (x > 0.0) d = s.cLeng * (s.cMvl - 1.0) / ((s.cLeng + x) * (s.cLeng + x));
+    return active * d / vm + c;
+  };
+  double lo = -vm, hi = vm;
+  while (g(lo) > 0.0) lo *= 2.0;
+  while (g(hi) < 0.0) hi *= 2.0;
+  double v = 0.0;
+  for (int i = 0; i < 60; ++i) {
+    double gv = g(v);
+    (gv > 0.0 ? hi : lo) = v;
+    double next = v - gv / slope(v);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::abs(next - v) < 1e-12 * vm) return next;
+    v = next;
+  }
+  return v;
+}
+
+double HillMuscle::equilibriumFibreLength(double pathLength, double a) const {
+  // At rest (v = 0): tendon force = (A F_l + F_PE) F_max cos(alpha); the excess of the tendon force
+  // falls as the fibre lengthens (the tendon shortens), so bisect on the fibre length.
+  const HillShape& s = p_.shape;
+  double thickness = p_.optimalLength * std::sin(p_.pennation);
+  auto excess = [&](double fibre) {
+    double cosAlpha = cosPennation(fibre);
+    double fT = tendonForce((pathLength - fibre * cosAlpha) / p_.tendonSlackLength - 1.0,
+                            p_.tendonStrainAtMaxForce);
+    double l = fibre / p_.optimalLength;
+    return fT - (a * forceLength(l, s.widthCsh) + passiveForce(l, s)) * cosAlpha;
+  };
+  double lo = thickness + 1e-6 * p_.optimalLength, hi = 3.0 * p_.optimalLength;
+  if (excess(lo) <= 0.0) return lo;
+  if (excess(hi) >= 0.0) return hi;
+  for (int i = 0; i < 80; ++i) {
+    double mid = 0.5 * (lo + hi);
+    (excess(mid) > 0.0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 void HillMuscle::initHistory(const RigidSystem& sys, double* h) const {
+  double pathLength = 0.0, speed = 0.0;
+  p_.path.lengthAndSpeed(sys, pathLength, speed);
+  double a = std::clamp(p_.initialActivation, p_.shape.minActivation, 1.0);
   double fibre = 0.0, cosAlpha = 0.0;
-  fibreGeometry(p_.path.length(sys), fibre, cosAlpha);
+  if (p_.compliantTendon)
+    fibre = equilibriumFibreLength(pathLength, a);
+  else
+    fibreGeometry(pathLength, fibre, cosAlpha);
   h[0] = fibre;
   h[1] = -1.0;
   h[2] = 0.0;
   h[3] = fibre / p_.optimalLength;
-  h[4] = std::clamp(p_.initialActivation, p_.shape.minActivation, 1.0);
-  h[5] = h[4];
+  h[4] = a;
+  h[5] = a;
+  h[6] = pathLength;
+  h[7] = speed;
+  h[8] = 0.0;
 }
 
-void HillMuscle::initState(const RigidSystem&, const double* h, double* y) const { y[0] = h[4]; }
+void HillMuscle::initState(const RigidSystem&, const double* h, double* y) const {
+  y[0] = h[4];
+  if (p_.compliantTendon) y[1] = h[0];
+}
 
-void HillMuscle::stateDerivative(double, const double* y, const double* h, double* ydot) const {
+void HillMuscle::stateDerivative(double t, const double* y, const double* h, double* ydot) const {
   // The excitation is held over the rigid step (lock-step coupling): the value apply() evaluated at
   // the step's start, so profile breaks and the reflex onset fall on step boundaries and the
   // right-hand side is smooth inside each step.
@@ -112,11 +207,20 @@ void HillMuscle::stateDerivative(double, const double* y, const double* h, doubl
   double tau =
       u > a ? p_.shape.tauActivation * (0.5 + 1.5 * a) : p_.shape.tauDeactivation / (0.5 + 1.5 * a);
   ydot[0] = (u - a) / tau;
+  if (p_.compliantTendon) {
+    // The path length moves on with the speed it had at the step's start (lock-step).
+    double pathLength = h[6] + h[7] * (t - h[8]);
+    ydot[1] = fibreVelocity(pathLength, y[1], a);
+  }
 }
 
 EnergyReport HillMuscle::apply(RigidSystem& sys, double* h, const StepContext& ctx) const {
   double l = 0.0, ldot = 0.0;
   p_.path.lengthAndSpeed(sys, l, ldot);
+  h[6] = l;
+  h[7] = ldot;
+  h[8] = ctx.t;
+  if (p_.compliantTendon) return applyCompliant(sys, h, ctx, l);
   double fibre = 0.0, cosAlpha = 0.0;
   fibreGeometry(l, fibre, cosAlpha);
   double vFibre = ldot * cosAlpha;  // d(l_fibre)/dt for a rigid tendon and constant thickness
@@ -142,6 +246,34 @@ EnergyReport HillMuscle::apply(RigidSystem& sys, double* h, const StepContext& c
   r.stored = passiveEnergy(lNorm, s) * p_.maxForce * p_.optimalLength;
   r.dissipationPower = (fibreForce - fCE - fPE) * vFibre;  // damper, or the cut-off at zero
   r.inputPower = -fCE * vFibre;                            // the contractile element's work
+  return r;
+}
+
+EnergyReport HillMuscle::applyCompliant(RigidSystem& sys, double* h, const StepContext& ctx,
+                                        double pathLength) const {
+  const HillShape& s = p_.shape;
+  double a = ctx.state ? ctx.state[0] : h[4];
+  double fibre = ctx.state ? ctx.state[1] : h[0];
+  double cosAlpha = cosPennation(fibre);
+  double strain = (pathLength - fibre * cosAlpha) / p_.tendonSlackLength - 1.0;
+  double tension = tendonForce(strain, p_.tendonStrainAtMaxForce) * p_.maxForce;
+  p_.path.applyTension(sys, tension);
+  // The fibre's velocity and forces in the equilibrium the continuous state follows.
+  double v = fibreVelocity(pathLength, fibre, a), lNorm = fibre / p_.optimalLength;
+  double fCE =
+      a * forceLength(lNorm, s.widthCsh) * forceVelocity(v / p_.maxVelocity, s) * p_.maxForce;
+  double fDE = s.damping * p_.maxForce * v / p_.maxVelocity;
+  if (p_.reflex.enabled && h[1] < 0.0 && (fibre - h[0]) / h[0] > p_.reflex.thresholdStrain)
+    h[1] = ctx.t;
+  h[2] = tension;
+  h[3] = lNorm;
+  h[4] = a;
+  h[5] = excitation(ctx.t, h);
+  EnergyReport r;
+  r.stored = tendonEnergy(strain, p_.tendonStrainAtMaxForce) * p_.maxForce * p_.tendonSlackLength +
+             passiveEnergy(lNorm, s) * p_.maxForce * p_.optimalLength;
+  r.dissipationPower = fDE * v;
+  r.inputPower = -fCE * v;
   return r;
 }
 

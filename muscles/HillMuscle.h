@@ -4,7 +4,10 @@
 // acting along a FibrePath through points on the bodies, through a pennation angle and an
 // inextensible tendon: l_path = l_tendon + l_fibre cos(alpha), with the fibre's thickness
 // l_fibre sin(alpha) = l_opt sin(alpha_0) kept constant, so the path tension is F_fibre cos(alpha).
-// A compliant tendon (issue 3, later) will add the tendon length as a continuous state.
+// Optionally the tendon is compliant (Thelen 2003 force-strain law): the fibre length becomes a
+// second continuous state, and its velocity follows from the equilibrium of tendon and fibre,
+//   F_T = (A F_l F_v(v) F_max + F_PE + F_DE(v)) cos(alpha),
+// solved for v; the damper makes it solvable at any activation (Millard 2012's damped model).
 //
 // Activation A is the element's continuous state, integrated by SUNDIALS (core/ContinuousState.h):
 // Thelen 2003 first-order dynamics  dA/dt = (u - A) / tau,  tau = t_act (0.5 + 1.5 A) while
@@ -53,13 +56,15 @@ struct StretchReflex {
 };
 
 struct HillMuscleParams {
-  std::string name;                // e.g. "right.vastus_lateralis"
-  FibrePath path;                  // origin, via points, insertion
-  double maxForce = 0.0;           // F_max, N
-  double optimalLength = 0.0;      // l_opt of the fibre (or the whole bar without tendon), m
-  double tendonSlackLength = 0.0;  // inextensible tendon, m (0: a bar without tendon)
-  double pennation = 0.0;          // alpha_0 at l_opt, rad
-  double maxVelocity = 0.0;        // V_max, m/s (fibre shortening)
+  std::string name;                       // e.g. "right.vastus_lateralis"
+  FibrePath path;                         // origin, via points, insertion
+  double maxForce = 0.0;                  // F_max, N
+  double optimalLength = 0.0;             // l_opt of the fibre (or the whole bar without tendon), m
+  double tendonSlackLength = 0.0;         // inextensible tendon, m (0: a bar without tendon)
+  double pennation = 0.0;                 // alpha_0 at l_opt, rad
+  double maxVelocity = 0.0;               // V_max, m/s (fibre shortening)
+  bool compliantTendon = false;           // elastic tendon (needs tendonSlackLength > 0)
+  double tendonStrainAtMaxForce = 0.049;  // e_0 of the tendon law (Rajagopal's OpenSim default)
   double initialActivation = 0.005;
   ExcitationProfile profile;  // empty: the initial activation throughout
   StretchReflex reflex;
@@ -70,8 +75,11 @@ struct HillMuscleParams {
 double forceLength(double lengthOverOptimal, double widthCsh);
 double forceVelocity(double velocityOverMax, const HillShape& s);   // V_n > 0 lengthening
 double passiveForce(double lengthOverOptimal, const HillShape& s);  // F_PE / F_max
-double passiveEnergy(double lengthOverOptimal,
-                     const HillShape& s);  // (int F_PE dl) / (F_max l_opt)
+// (int F_PE dl) / (F_max l_opt)
+double passiveEnergy(double lengthOverOptimal, const HillShape& s);
+// Thelen 2003 tendon: F_T / F_max of the tendon strain, and its energy / (F_max l_slack).
+double tendonForce(double strain, double strainAtMaxForce);
+double tendonEnergy(double strain, double strainAtMaxForce);
 // Winters' relation (Soni 2007 eq. 1): V_max = (2 + 8 C_fast) L_ofib per second.
 double wintersMaxVelocity(double restingFibreLength, double fastFibreFraction);
 
@@ -81,10 +89,10 @@ class HillMuscle final : public ForceElement {
   const HillMuscleParams& params() const { return p_; }
 
   // History: [fibre length at t = 0, reflex trigger time (-1: not yet), path tension, fibre
-  // length / l_opt, activation, excitation].
-  int historySize() const override { return 6; }
+  // length / l_opt, activation, excitation, path length, path speed, time of those two].
+  int historySize() const override { return 9; }
   void initHistory(const RigidSystem& sys, double* history) const override;
-  int stateSize() const override { return 1; }  // activation
+  int stateSize() const override { return p_.compliantTendon ? 2 : 1; }  // activation, fibre
   void initState(const RigidSystem& sys, const double* history, double* y) const override;
   void stateDerivative(double t, const double* y, const double* history,
                        double* ydot) const override;
@@ -96,8 +104,15 @@ class HillMuscle final : public ForceElement {
   // Fibre length and cos(alpha) for a path length (rigid tendon, constant thickness).
   void fibreGeometry(double pathLength, double& fibreLength, double& cosPennation) const;
   double excitation(double t, const double* history) const;
+  // Compliant tendon: cos(alpha) for a fibre length; the fibre velocity that balances the tendon;
+  // the fibre length in static balance at a path length.
+  double cosPennation(double fibreLength) const;
+  double fibreVelocity(double pathLength, double fibreLength, double activation) const;
+  double equilibriumFibreLength(double pathLength, double activation) const;
 
  private:
+  EnergyReport applyCompliant(RigidSystem& sys, double* history, const StepContext& ctx,
+                              double pathLength) const;
   HillMuscleParams p_;
 };
 

@@ -121,15 +121,29 @@ void checkForceVelocityStability(const HillMuscleParams& p, const Model& model,
   double lightest = 1e9;
   for (const auto& q : p.path.points())
     if (q.body >= 0) lightest = std::min(lightest, model.bodies[q.body].inertia.mass);
+  char note[260];
+  if (p.compliantTendon) {
+    // The elastic tendon is the stiff part now: a spring of k = 1.712 F_max / (e_0 l_slack) at its
+    // linear slope (Thelen 2003), stable while h < 2 sqrt(m / k).
+    double k = 1.712 * p.maxForce / (p.tendonStrainAtMaxForce * p.tendonSlackLength);
+    double limit = 2.0 * std::sqrt(lightest / k);
+    if (model.timeStep < limit) return;
+    std::snprintf(note, sizeof note,
+                  "%s: the time step %.3g ms exceeds %.3g ms, the stability limit of its tendon "
+                  "(%.3g MN/m on a %.3g kg body); expect divergence, use a shorter step",
+                  p.name.c_str(), model.timeStep * 1e3, limit * 1e3, k * 1e-6, lightest);
+    notes.push_back(note);
+    return;
+  }
   double a = std::max(p.initialActivation, p.reflex.enabled ? p.reflex.excitation : 0.0);
   double c = a * p.maxForce * 5.0 / p.maxVelocity;
   double limit = 2.0 * lightest / c;
   if (model.timeStep < limit) return;
-  char note[240];
   std::snprintf(
       note, sizeof note,
       "%s: the time step %.3g ms exceeds %.3g ms, the stability limit of its force-velocity "
-      "damping (%.0f N*s/m on a %.3g kg body); expect divergence, use a shorter step",
+      "damping (%.0f N*s/m on a %.3g kg body); expect divergence, use a shorter step or "
+      "compliant tendons",
       p.name.c_str(), model.timeStep * 1e3, limit * 1e3, c, lightest);
   notes.push_back(note);
 }
@@ -191,6 +205,8 @@ void addMuscleSet(const MuscleSetOptions& o, const LowerLimbShapes& shapes, Mode
         p.pennation = t.number(r, "pennation_deg") * kDeg;
       }
       p.maxVelocity = wintersMaxVelocity(p.optimalLength, o.fastFibreFraction);
+      p.compliantTendon = o.compliantTendons && p.tendonSlackLength > 0.0;
+      p.tendonStrainAtMaxForce = o.tendonStrainAtMaxForce;
       switch (o.state) {
         case MuscleState::Unaware:
           p.initialActivation =

@@ -26,6 +26,9 @@ struct MuscleSetOptions {
   double fastFibreFraction = 0.5;  // C_fast of Winters' V_max, the same for every muscle
   // S1: move the standing activations N_a to the nearest static equilibrium (StandingBalance.h).
   bool balanceStanding = true;
+  // Elastic tendons (Thelen 2003 law) for every muscle with a tendon; the strain at F_max.
+  bool compliantTendons = false;
+  double tendonStrainAtMaxForce = 0.049;  // OpenSim's default, which Rajagopal 2016 uses
   // Per-muscle excitation tables (by the set's muscle name), replacing the state's level.
   std::map<std::string, ExcitationProfile> profiles;
 };

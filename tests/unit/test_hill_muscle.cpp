@@ -184,3 +184,73 @@ TEST(HillMuscle, ActivationDynamicsFollowThelen2003) {
   EXPECT_NEAR(a[100], 0.1, 1e-9);  // at the step
   EXPECT_GT(a.back(), 0.98);       // and near full activation 70 ms later
 }
+
+TEST(HillMuscle, TendonLawIsThelen2003AndItsEnergyIsItsIntegral) {
+  const double e0 = 0.049;
+  EXPECT_DOUBLE_EQ(tendonForce(0.0, e0), 0.0);
+  EXPECT_NEAR(tendonForce(e0, e0), 1.0, 2e-3);  // F_max at e_0
+  const double eToe = 0.609 * e0;
+  EXPECT_NEAR(tendonForce(eToe - 1e-12, e0), tendonForce(eToe + 1e-12, e0), 1e-9);  // continuous
+  EXPECT_NEAR(tendonForce(eToe, e0), 0.33, 1e-12);
+  const int n = 200000;
+  const double de = 0.06 / n;
+  double numeric = 0.0;
+  for (int i = 0; i < n; ++i) numeric += tendonForce((i + 0.5) * de, e0) * de;
+  EXPECT_NEAR(tendonEnergy(0.06, e0), numeric, 1e-9);
+}
+
+namespace {
+// A compliant soleus-like muscle from the world origin to a prescribed body that moves at `speed`.
+Model compliantRig(double speed, double activation) {
+  Model model;
+  model.gravity = Vec3::Zero();
+  model.timeStep = 1e-4;
+  model.endTime = 0.05;
+  BodySpec b;
+  b.name = "calcaneus";
+  b.inertia = block();
+  b.p_WB = Vec3(0, 0.30, 0);
+  b.v_WCom = Vec3(0, speed, 0);
+  b.kinematic = true;
+  model.bodies.push_back(b);
+  HillMuscleParams p;
+  p.name = "soleus";
+  p.path = FibrePath({{kGround, Vec3::Zero()}, {0, Vec3::Zero()}});
+  p.maxForce = 3000.0;
+  p.optimalLength = 0.05;
+  p.tendonSlackLength = 0.25;
+  p.pennation = 20.0 * kDeg;
+  p.maxVelocity = 0.3;
+  p.initialActivation = activation;
+  p.compliantTendon = true;
+  model.elements.push_back(std::make_unique<HillMuscle>(p));
+  return model;
+}
+}  // namespace
+
+TEST(HillMuscle, CompliantTendonStartsInEquilibriumAndHoldsIt) {
+  Model model = compliantRig(0.0, 0.5);
+  const auto& m = static_cast<const HillMuscle&>(*model.elements[0]);
+  double fibre = m.equilibriumFibreLength(0.30, 0.5);
+  EXPECT_NEAR(m.fibreVelocity(0.30, fibre, 0.5), 0.0, 1e-9);
+  // Tendon force equals the fibre's force along the tendon.
+  double cosAlpha = m.cosPennation(fibre), l = fibre / 0.05;
+  double tendon = tendonForce((0.30 - fibre * cosAlpha) / 0.25 - 1.0, 0.049) * 3000.0;
+  double muscle =
+      (0.5 * forceLength(l, kShape.widthCsh) + passiveForce(l, kShape)) * 3000.0 * cosAlpha;
+  EXPECT_NEAR(tendon, muscle, 1e-6 * muscle);
+  Simulation sim(model);
+  sim.run();
+  int ch = sim.recorder().find("soleus.force");
+  EXPECT_NEAR(sim.recorder().currentValues()[ch], tendon, 1e-3 * tendon);
+}
+
+TEST(HillMuscle, CompliantMuscleBalancesEnergyWhileStretched) {
+  // Pulled at 0.2 m/s for 50 ms: the prescribed body's work goes into the tendon, the passive
+  // fibre, the damper and the contractile element (input, negative while it is stretched).
+  Model model = compliantRig(0.2, 0.8);
+  Simulation sim(model);
+  sim.run();
+  EXPECT_GT(sim.energy().inputWork, 1.0);  // J done by the prescribed body, net of the CE
+  EXPECT_LT(std::abs(sim.energy().error()), 1e-3 * sim.energyScale());
+}

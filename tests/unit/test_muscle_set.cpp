@@ -150,3 +150,17 @@ TEST(MuscleSet, BalancedStandingMomentsCancelAboutEveryJointAxis) {
     EXPECT_LT(std::abs(moment), 1e-6 * scale + 1e-9) << "joint axis " << k;
   }
 }
+
+TEST(MuscleSet, CompliantTendonsLetSetBRunAtTheRigidStep) {
+  // With inextensible tendons set B's short fibres make the vasti on the patella an explicit
+  // damper far beyond the 0.1 ms step's limit; elastic tendons take that stiffness off the bodies.
+  auto rigid = loadScenario(scenario("mo2018_set_b", "S2"), "muscles.toml");
+  int rigidNotes = 0;
+  for (const auto& n : rigid->notes) rigidNotes += n.find("stability limit") != std::string::npos;
+  EXPECT_GE(rigidNotes, 5);
+  auto compliant = loadScenario(scenario("mo2018_set_b", "S2"), "muscles.toml",
+                                {"muscles.tendon=\"compliant\""});
+  for (const auto& n : compliant->notes)
+    EXPECT_EQ(n.find("stability limit"), std::string::npos) << n;
+  for (const HillMuscle* h : muscles(*compliant)) EXPECT_TRUE(h->params().compliantTendon);
+}
