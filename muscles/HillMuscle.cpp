@@ -234,19 +234,23 @@ EnergyReport HillMuscle::apply(RigidSystem& sys, double* h, const StepContext& c
   double tension = fibreForce * cosAlpha;
   p_.path.applyTension(sys, tension);
 
-  // Reflex: the first time the fibre is stretched beyond the threshold.
-  if (p_.reflex.enabled && h[1] < 0.0 && (fibre - h[0]) / h[0] > p_.reflex.thresholdStrain)
-    h[1] = ctx.t;
-  h[2] = tension;
-  h[3] = lNorm;
-  h[4] = a;
-  h[5] = excitation(ctx.t, h);
+  record(h, ctx.t, fibre, tension, a);
 
   EnergyReport r;
   r.stored = passiveEnergy(lNorm, s) * p_.maxForce * p_.optimalLength;
   r.dissipationPower = (fibreForce - fCE - fPE) * vFibre;  // damper, or the cut-off at zero
   r.inputPower = -fCE * vFibre;                            // the contractile element's work
   return r;
+}
+
+void HillMuscle::record(double* h, double t, double fibre, double tension, double a) const {
+  // Reflex: the first time the fibre is stretched beyond the threshold.
+  if (p_.reflex.enabled && h[1] < 0.0 && (fibre - h[0]) / h[0] > p_.reflex.thresholdStrain)
+    h[1] = t;
+  h[2] = tension;
+  h[3] = fibre / p_.optimalLength;
+  h[4] = a;
+  h[5] = excitation(t, h);  // held over the step by stateDerivative
 }
 
 EnergyReport HillMuscle::applyCompliant(RigidSystem& sys, double* h, const StepContext& ctx,
@@ -263,12 +267,7 @@ EnergyReport HillMuscle::applyCompliant(RigidSystem& sys, double* h, const StepC
   double fCE =
       a * forceLength(lNorm, s.widthCsh) * forceVelocity(v / p_.maxVelocity, s) * p_.maxForce;
   double fDE = s.damping * p_.maxForce * v / p_.maxVelocity;
-  if (p_.reflex.enabled && h[1] < 0.0 && (fibre - h[0]) / h[0] > p_.reflex.thresholdStrain)
-    h[1] = ctx.t;
-  h[2] = tension;
-  h[3] = lNorm;
-  h[4] = a;
-  h[5] = excitation(ctx.t, h);
+  record(h, ctx.t, fibre, tension, a);
   EnergyReport r;
   r.stored = tendonEnergy(strain, p_.tendonStrainAtMaxForce) * p_.maxForce * p_.tendonSlackLength +
              passiveEnergy(lNorm, s) * p_.maxForce * p_.optimalLength;

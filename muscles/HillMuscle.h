@@ -113,6 +113,8 @@ class HillMuscle final : public ForceElement {
  private:
   EnergyReport applyCompliant(RigidSystem& sys, double* history, const StepContext& ctx,
                               double pathLength) const;
+  // Stores the step's outputs and the reflex and excitation state in the history.
+  void record(double* history, double t, double fibre, double tension, double activation) const;
   HillMuscleParams p_;
 };
 

@@ -90,21 +90,28 @@ TEST(HillMuscle, IsometricForceAtOptimalLengthIsAFmaxCosAlpha) {
 }
 
 namespace {
-// One muscle from the world origin to a prescribed (kinematic) body that moves away at 0.2 m/s from
-// t = 0: the fibre stretches steadily, so the reflex threshold is crossed at a known time.
-struct ReflexRig {
+// A model of one muscle from the world origin to a prescribed (kinematic) body 0.3 m above it that
+// moves along the muscle at `speed`, without gravity; the muscle is added by the caller.
+Model prescribedPull(double speed, double endTime) {
   Model model;
+  model.gravity = Vec3::Zero();
+  model.timeStep = 1e-4;
+  model.endTime = endTime;
+  BodySpec b;
+  b.name = "insertion";
+  b.inertia = block();
+  b.p_WB = Vec3(0, 0.3, 0);
+  b.v_WCom = Vec3(0, speed, 0);
+  b.kinematic = true;
+  model.bodies.push_back(b);
+  return model;
+}
+
+// Pulled away at 0.2 m/s from t = 0: the fibre stretches steadily, so the reflex threshold is
+// crossed at a known time.
+struct ReflexRig {
+  Model model = prescribedPull(0.2, 0.1);
   explicit ReflexRig(double threshold, double excitationStep = -1.0) {
-    model.gravity = Vec3::Zero();
-    model.timeStep = 1e-4;
-    model.endTime = 0.1;
-    BodySpec b;
-    b.name = "foot";
-    b.inertia = block();
-    b.p_WB = Vec3(0, 0.3, 0);
-    b.v_WCom = Vec3(0, 0.2, 0);
-    b.kinematic = true;
-    model.bodies.push_back(b);
     HillMuscleParams p;
     p.name = "soleus";
     p.path = FibrePath({{kGround, Vec3::Zero()}, {0, Vec3::Zero()}});
@@ -202,17 +209,7 @@ TEST(HillMuscle, TendonLawIsThelen2003AndItsEnergyIsItsIntegral) {
 namespace {
 // A compliant soleus-like muscle from the world origin to a prescribed body that moves at `speed`.
 Model compliantRig(double speed, double activation) {
-  Model model;
-  model.gravity = Vec3::Zero();
-  model.timeStep = 1e-4;
-  model.endTime = 0.05;
-  BodySpec b;
-  b.name = "calcaneus";
-  b.inertia = block();
-  b.p_WB = Vec3(0, 0.30, 0);
-  b.v_WCom = Vec3(0, speed, 0);
-  b.kinematic = true;
-  model.bodies.push_back(b);
+  Model model = prescribedPull(speed, 0.05);
   HillMuscleParams p;
   p.name = "soleus";
   p.path = FibrePath({{kGround, Vec3::Zero()}, {0, Vec3::Zero()}});
