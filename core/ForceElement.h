@@ -60,6 +60,10 @@ class ForceElement {
   virtual void stateDerivative(double /*t*/, const double* /*y*/, const double* /*history*/,
                                double* /*ydot*/) const {}
 
+  // A release the run triggers from outside (e.g. muscle activation released when the femur force
+  // peaks, Li 2021); elements that have none ignore it.
+  virtual void release(double* /*history*/, double /*t*/) const {}
+
   // Output channels, refreshed from history after every step.
   virtual void listChannels(std::vector<ChannelSpec>& /*out*/) const {}
   virtual void sampleChannels(const double* /*history*/, double* /*out*/) const {}

@@ -46,6 +46,15 @@ struct Model {
   std::vector<FrictionContactPair> frictionContacts;
   std::vector<std::unique_ptr<Probe>> probes;
   std::vector<HeadlineChannel> headlines;
+  // Releases triggered by a channel's peak: once |channel| has exceeded `threshold` and fallen back
+  // below `fraction` of its largest value, the listed elements are released
+  // (ForceElement::release).
+  struct ReleaseRule {
+    std::string channel;
+    double threshold = 0.0, fraction = 0.95;
+    std::vector<int> elements;
+  };
+  std::vector<ReleaseRule> releases;
   // What the builder decided that a user should know (e.g. a muscle's tendon added to fit the
   // geometry); written to run.log and summary.json.
   std::vector<std::string> notes;

@@ -68,6 +68,13 @@ Simulation::Simulation(const Model& model) : model_(model), sys_(makeInitialSyst
   specs.push_back({"energy.dissipated", "J"});
   specs.push_back({"energy.balance_error", "J"});
   recorder_.add(specs);
+  for (const auto& rule : model_.releases) {
+    int c = recorder_.find(rule.channel);
+    LEGSIM_ASSERT(c >= 0, "release rule: no channel " + rule.channel);
+    releaseChannel_.push_back(c);
+  }
+  releasePeak_.assign(model_.releases.size(), 0.0);
+  releaseDone_.assign(model_.releases.size(), false);
 
   // Initial energy: nothing dissipated, no work done yet.
   std::vector<double> copy = history_;
@@ -235,6 +242,21 @@ void Simulation::step() {
   accountConstraintWork();
   sampleChannels();
   recorder_.updatePeaks(time_);
+  applyReleases();
+}
+
+void Simulation::applyReleases() {
+  for (size_t r = 0; r < model_.releases.size(); ++r) {
+    const auto& rule = model_.releases[r];
+    if (releaseDone_[r]) continue;
+    double v = std::abs(recorder_.currentValues()[releaseChannel_[r]]);
+    releasePeak_[r] = std::max(releasePeak_[r], v);
+    if (releasePeak_[r] > rule.threshold && v < rule.fraction * releasePeak_[r]) {
+      for (int e : rule.elements)
+        model_.elements[e]->release(history_.data() + historyOffset_[e], time_);
+      releaseDone_[r] = true;
+    }
+  }
 }
 
 void Simulation::closeEnergyAtEnd() {

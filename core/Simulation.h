@@ -66,6 +66,7 @@ class Simulation {
   EnergyReport applyElements(std::vector<double>& history);
   void closeEnergyBalance(const EnergyReport& now);
   void accountConstraintWork();
+  void applyReleases();
   double prescribedBodyPower();
 
   const Model& model_;
@@ -79,11 +80,14 @@ class Simulation {
   dJointGroupID contactGroup_;
   std::vector<dJointID> contactJoints_;
   std::vector<dJointFeedback> contactFeedback_;
-  std::vector<int> contactPair_;       // friction pair of each contact joint of this step
-  std::vector<Vec3> contactNormal_;    // its normal, pointing into body a (the sole)
-  std::vector<int> reactionFixtures_;  // rig fixtures (not glue) with a reaction channel
-  std::vector<double> contactForce_;   // total contact force per friction pair in the last step, N
-  std::vector<Vec3> v0_, w0_;          // body velocities at the start of the step
+  std::vector<int> contactPair_;     // friction pair of each contact joint of this step
+  std::vector<Vec3> contactNormal_;  // its normal, pointing into body a (the sole)
+  std::vector<int> reactionFixtures_;
+  std::vector<int> releaseChannel_;  // per release rule
+  std::vector<double> releasePeak_;
+  std::vector<bool> releaseDone_;     // rig fixtures (not glue) with a reaction channel
+  std::vector<double> contactForce_;  // total contact force per friction pair in the last step, N
+  std::vector<Vec3> v0_, w0_;         // body velocities at the start of the step
   ChannelRecorder recorder_;
   std::vector<int> channelOffset_;  // per element, then per probe
   EnergyBalance energy_;

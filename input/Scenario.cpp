@@ -367,10 +367,17 @@ void readImpactors(const TomlReader& root, Model& m, const LowerLimbShapes& shap
 void readMuscles(const TomlReader& t, Model& m, const LowerLimbShapes& shapes) {
   MuscleSetOptions o;
   o.set = t.choice("set", muscleSetNames());
-  std::string state = t.choice("state", {"S1", "S2", "S3"});
+  std::string state = t.choice("state", {"S1", "S2", "S3", "braking"});
   o.state = state == "S1"   ? MuscleState::Unaware
             : state == "S2" ? MuscleState::Bracing
-                            : MuscleState::Cadaver;
+            : state == "S3" ? MuscleState::Cadaver
+                            : MuscleState::Braking;
+  if (o.state == MuscleState::Braking) {
+    o.brakingStart = t.quantity("braking_start", dim::time, o.brakingStart);
+    o.brakingPeak = t.quantity("braking_peak", dim::time, o.brakingStart + o.brakingPeak);
+    if (o.brakingPeak <= o.brakingStart) t.fail("braking_peak", "must come after braking_start");
+    o.releaseAtFemurForcePeak = t.boolean("release_at_femur_force_peak", false);
+  }
   o.reflexThresholdStrain = t.number("reflex_threshold", o.reflexThresholdStrain);
   if (o.reflexThresholdStrain <= 0) t.fail("reflex_threshold", "must be a positive fibre strain");
   o.reflexDelay = t.quantity("reflex_delay", dim::time, o.reflexDelay);

@@ -107,6 +107,7 @@ void HillMuscle::fibreGeometry(double pathLength, double& fibre, double& cosAlph
 }
 
 double HillMuscle::excitation(double t, const double* h) const {
+  if (h[9] >= 0.0 && t >= h[9]) return p_.shape.minActivation;  // released
   double u = p_.profile.time.empty() ? p_.initialActivation : p_.profile.at(t);
   if (p_.reflex.enabled && h[1] >= 0.0 && t >= h[1] + p_.reflex.delay)
     u = std::max(u, p_.reflex.excitation);
@@ -192,6 +193,7 @@ void HillMuscle::initHistory(const RigidSystem& sys, double* h) const {
   h[6] = pathLength;
   h[7] = speed;
   h[8] = 0.0;
+  h[9] = -1.0;
 }
 
 void HillMuscle::initState(const RigidSystem&, const double* h, double* y) const {
@@ -288,9 +290,14 @@ void HillMuscle::sampleChannels(const double* h, double* out) const {
   out[2] = h[4];
 }
 
+void HillMuscle::release(double* h, double t) const {
+  if (h[9] < 0.0) h[9] = t;
+}
+
 void HillMuscle::listEvents(const double* h, std::vector<ElementEvent>& out) const {
   if (h[1] >= 0.0)
     out.push_back({name(), "stretch reflex triggered", h[1], ElementEvent::Kind::Reflex});
+  if (h[9] >= 0.0) out.push_back({name(), "activation released", h[9], ElementEvent::Kind::Reflex});
 }
 
 }  // namespace legsim

@@ -89,8 +89,9 @@ class HillMuscle final : public ForceElement {
   const HillMuscleParams& params() const { return p_; }
 
   // History: [fibre length at t = 0, reflex trigger time (-1: not yet), path tension, fibre
-  // length / l_opt, activation, excitation, path length, path speed, time of those two].
-  int historySize() const override { return 9; }
+  // length / l_opt, activation, excitation, path length, path speed, time of those two, release
+  // time (-1: not released)].
+  int historySize() const override { return 10; }
   void initHistory(const RigidSystem& sys, double* history) const override;
   int stateSize() const override { return p_.compliantTendon ? 2 : 1; }  // activation, fibre
   void initState(const RigidSystem& sys, const double* history, double* y) const override;
@@ -100,6 +101,8 @@ class HillMuscle final : public ForceElement {
   void listChannels(std::vector<ChannelSpec>& out) const override;
   void sampleChannels(const double* history, double* out) const override;
   void listEvents(const double* history, std::vector<ElementEvent>& out) const override;
+  // From the release time on, the excitation falls to A_min (activation decays by its dynamics).
+  void release(double* history, double t) const override;
 
   // Fibre length and cos(alpha) for a path length (rigid tendon, constant thickness).
   void fibreGeometry(double pathLength, double& fibreLength, double& cosPennation) const;

@@ -148,6 +148,24 @@ void checkForceVelocityStability(const HillMuscleParams& p, const Model& model,
   notes.push_back(note);
 }
 
+// Li 2021's braking levels for one muscle, as an excitation profile (empty: the muscle rests).
+ExcitationProfile brakingProfile(const std::string& muscle, const MuscleSetOptions& o,
+                                 std::vector<std::string>& notes, const std::string& prefix) {
+  const std::string file = "data/muscles/li2021_braking_activation.csv";
+  CsvTable t(embeddedFile(file), file);
+  for (size_t r = 0; r < t.rows(); ++r) {
+    if (t.text(r, "muscle") != muscle) continue;
+    double start = t.number(r, "start_percent_mvc") / 100.0;
+    double peak = t.number(r, "peak_percent_mvc") / 100.0;
+    if (start > 1.0 || peak > 1.0)
+      notes.push_back(prefix + muscle + ": Li 2021's braking EMG above 100 % MVC is capped at 1");
+    double eps = 1e-6;
+    return {{o.brakingStart - eps, o.brakingStart, o.brakingPeak},
+            {0.005, std::min(start, 1.0), std::min(peak, 1.0)}};
+  }
+  return {};
+}
+
 // S1: the standing activations moved to the nearest static equilibrium (StandingBalance.h).
 void balance(const LegFrames& leg, std::vector<HillMuscleParams>& muscles, Model& model) {
   std::vector<HillMuscleParams> standing;
@@ -219,6 +237,10 @@ void addMuscleSet(const MuscleSetOptions& o, const LowerLimbShapes& shapes, Mode
         case MuscleState::Cadaver:
           p.initialActivation = 0.005;
           break;
+        case MuscleState::Braking:
+          p.initialActivation = 0.005;
+          p.profile = brakingProfile(name, o, model.notes, leg.prefix);
+          break;
       }
       if (auto it = o.profiles.find(name); it != o.profiles.end()) {
         p.profile = it->second;
@@ -227,10 +249,16 @@ void addMuscleSet(const MuscleSetOptions& o, const LowerLimbShapes& shapes, Mode
       legMuscles.push_back(std::move(p));
     }
     if (o.state == MuscleState::Unaware && o.balanceStanding) balance(leg, legMuscles, model);
+    Model::ReleaseRule release{leg.prefix + "femur.upper.axial_force", 500.0, 0.95, {}};
     for (auto& p : legMuscles) {
       checkForceVelocityStability(p, model, model.notes);
+      release.elements.push_back(static_cast<int>(model.elements.size()));
       model.elements.push_back(std::make_unique<HillMuscle>(std::move(p)));
     }
+    // Li 2021 releases the activation once the femur force has peaked: here when the upper femur
+    // section's axial force, having passed 500 N, falls to 95 % of its largest value.
+    if (o.state == MuscleState::Braking && o.releaseAtFemurForcePeak)
+      model.releases.push_back(std::move(release));
   }
 }
 

@@ -15,7 +15,10 @@
 
 namespace legsim {
 
-enum class MuscleState { Unaware, Bracing, Cadaver };
+// S1-S3 of Soni 2007, and the emergency braking of Li 2021 (Table 1: the EMG levels of tibialis
+// anterior, gastrocnemius, rectus femoris and biceps femoris at the start of braking and at the
+// peak braking force; every other muscle at rest, 0.005).
+enum class MuscleState { Unaware, Bracing, Cadaver, Braking };
 
 struct MuscleSetOptions {
   std::string set;  // "soni2006_set_a" or "mo2018_set_b"
@@ -29,6 +32,12 @@ struct MuscleSetOptions {
   // Elastic tendons (Thelen 2003 law) for every muscle with a tendon; the strain at F_max.
   bool compliantTendons = false;
   double tendonStrainAtMaxForce = 0.049;  // OpenSim's default, which Rajagopal 2016 uses
+  // Braking: excitation steps to the start level at brakingStart, runs linearly to the peak level
+  // at brakingPeak and holds it (Mo 2018's model reached its first brake-force peak 30.7 ms after
+  // the start). Optionally released (to 0.005) when the femur's axial force peaks (Li 2021's
+  // assumption), per leg.
+  double brakingStart = 0.0, brakingPeak = 0.0307;  // s
+  bool releaseAtFemurForcePeak = false;
   // Per-muscle excitation tables (by the set's muscle name), replacing the state's level.
   std::map<std::string, ExcitationProfile> profiles;
 };

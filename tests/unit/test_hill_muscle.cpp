@@ -6,6 +6,7 @@
 
 #include "core/Simulation.h"
 #include "muscles/HillMuscle.h"
+#include "rigid/PaddedContact.h"
 
 using namespace legsim;
 
@@ -250,4 +251,48 @@ TEST(HillMuscle, CompliantMuscleBalancesEnergyWhileStretched) {
   sim.run();
   EXPECT_GT(sim.energy().inputWork, 1.0);  // J done by the prescribed body, net of the CE
   EXPECT_LT(std::abs(sim.energy().error()), 1e-3 * sim.energyScale());
+}
+
+TEST(HillMuscle, ReleaseRuleDropsTheExcitationAfterTheChannelPeaks) {
+  // A muscle held at 0.8 next to a ball bouncing off a padded floor; the rule watches the pad's
+  // force and releases the muscle once that force has peaked.
+  Model model = prescribedPull(0.0, 0.06);
+  model.gravity = Vec3(0, -9.81, 0);
+  BodySpec ball;
+  ball.name = "ball";
+  ball.inertia = block();
+  ball.p_WB = Vec3(1.0, 0.05, 0);
+  ball.v_WCom = Vec3(0, -2.0, 0);
+  model.bodies.push_back(ball);
+  HillMuscleParams p;
+  p.name = "soleus";
+  p.path = FibrePath({{kGround, Vec3::Zero()}, {0, Vec3::Zero()}});
+  p.maxForce = 1000.0;
+  p.optimalLength = 0.3;
+  p.maxVelocity = 1.8;
+  p.initialActivation = 0.8;
+  model.elements.push_back(std::make_unique<HillMuscle>(p));
+  ContactLaw law;
+  law.kind = ContactLaw::Kind::Power;
+  law.stiffness = 1e5;
+  model.elements.push_back(std::make_unique<PaddedContact>(
+      "pad", makeSphere("ball", 1, Vec3::Zero(), 0.02),
+      std::vector{makeHalfSpace("floor", kGround, Vec3::UnitY(), 0.0)}, law));
+  model.releases.push_back({"pad.force", 10.0, 0.95, {0}});
+  Simulation sim(model);
+  double peakTime = 0.0, peak = 0.0;
+  int force = sim.recorder().find("pad.force"), act = sim.recorder().find("soleus.activation");
+  double released = -1.0;
+  while (sim.time() < 0.06 - 1e-9) {
+    sim.step();
+    double f = sim.recorder().currentValues()[force];
+    if (f > peak) peak = f, peakTime = sim.time();
+  }
+  for (const auto& e : sim.events())
+    if (e.what == "activation released") released = e.time;
+  ASSERT_GT(peak, 10.0);
+  EXPECT_GT(released, peakTime);          // after the peak
+  EXPECT_LT(released, peakTime + 0.005);  // as soon as the force fell 5 %
+  // ... and the activation decays (Thelen, 40 ms / (0.5 + 1.5 A)): from 0.8 to about 0.26 here.
+  EXPECT_LT(sim.recorder().currentValues()[act], 0.4);
 }

@@ -164,3 +164,32 @@ TEST(MuscleSet, CompliantTendonsLetSetBRunAtTheRigidStep) {
     EXPECT_EQ(n.find("stability limit"), std::string::npos) << n;
   for (const HillMuscle* h : muscles(*compliant)) EXPECT_TRUE(h->params().compliantTendon);
 }
+
+TEST(MuscleSet, BrakingFollowsLi2021AndCapsAbove100Percent) {
+  auto m = loadScenario(scenario("soni2006_set_a", "braking"), "muscles.toml",
+                        {"muscles.braking_start=\"10 ms\"", "muscles.braking_peak=\"40 ms\""});
+  for (const HillMuscle* h : muscles(*m)) {
+    const auto& p = h->params();
+    if (p.name == "right.tibialis_anterior") {
+      EXPECT_NEAR(p.profile.at(0.0), 0.005, 1e-12);   // resting before braking
+      EXPECT_NEAR(p.profile.at(0.010), 0.94, 1e-12);  // Li 2021: 94 % MVC at the start
+      EXPECT_NEAR(p.profile.at(0.040), 0.46, 1e-12);  // 46 % at the peak brake force
+      EXPECT_NEAR(p.profile.at(0.025), 0.70, 1e-12);  // linear in between
+    }
+    if (p.name == "left.gastrocnemius_medialis") {
+      EXPECT_NEAR(p.profile.at(0.010), 1.0, 1e-12);  // 102 % capped
+    }
+    if (p.name == "right.soleus") {
+      EXPECT_TRUE(p.profile.time.empty());  // not in Li's table
+    }
+  }
+  int capped = 0;
+  for (const auto& n : m->notes) capped += n.find("capped at 1") != std::string::npos;
+  EXPECT_EQ(capped, 4);  // both gastrocnemius heads on both legs
+  EXPECT_TRUE(m->releases.empty());
+  auto released = loadScenario(scenario("soni2006_set_a", "braking"), "muscles.toml",
+                               {"muscles.release_at_femur_force_peak=true"});
+  ASSERT_EQ(released->releases.size(), 2u);  // one per leg
+  EXPECT_EQ(released->releases[0].channel, "right.femur.upper.axial_force");
+  EXPECT_EQ(released->releases[0].elements.size(), 40u);
+}
