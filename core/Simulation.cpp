@@ -305,6 +305,7 @@ void Simulation::closeEnergyBalance(const EnergyReport& now) {
   energy_.kinetic = sys_->kineticEnergy();
   energy_.gravity = sys_->gravityPotential();
   double balance = energy_.error();
+  closedBalance_ = balance;
   energyScale_ =
       std::max(energyScale_, energy_.kinetic + energy_.stored + std::abs(energy_.inputWork) +
                                  std::abs(energy_.constraintWork) + 1.0);
@@ -361,7 +362,7 @@ void Simulation::sampleChannels() {
   out[next++] = energy_.kinetic;
   out[next++] = energy_.stored;
   out[next++] = energy_.dissipated + energy_.dissipatedState;
-  out[next++] = energy_.error();
+  out[next++] = closedBalance_;  // the balance closed at the last force evaluation
 }
 
 void Simulation::run(const std::function<void(double)>& progress) {

@@ -80,12 +80,12 @@ class Simulation {
   dJointGroupID contactGroup_;
   std::vector<dJointID> contactJoints_;
   std::vector<dJointFeedback> contactFeedback_;
-  std::vector<int> contactPair_;     // friction pair of each contact joint of this step
-  std::vector<Vec3> contactNormal_;  // its normal, pointing into body a (the sole)
-  std::vector<int> reactionFixtures_;
-  std::vector<int> releaseChannel_;  // per release rule
+  std::vector<int> contactPair_;       // friction pair of each contact joint of this step
+  std::vector<Vec3> contactNormal_;    // its normal, pointing into body a (the sole)
+  std::vector<int> reactionFixtures_;  // rig fixtures (not glue) with a reaction channel
+  std::vector<int> releaseChannel_;    // per release rule
   std::vector<double> releasePeak_;
-  std::vector<bool> releaseDone_;     // rig fixtures (not glue) with a reaction channel
+  std::vector<bool> releaseDone_;
   std::vector<double> contactForce_;  // total contact force per friction pair in the last step, N
   std::vector<Vec3> v0_, w0_;         // body velocities at the start of the step
   ChannelRecorder recorder_;
@@ -93,6 +93,7 @@ class Simulation {
   EnergyBalance energy_;
   EnergyReport lastPowers_;  // element powers at the last closed time of the balance
   long lastClosedStep_ = -1;
+  double closedBalance_ = 0.0;  // energy_.error() when the balance was last closed
   double energyScale_ = 0.0;
   double time_ = 0.0;
   long steps_ = 0;

@@ -60,12 +60,16 @@ void writeSummary(const Simulation& sim, const RunStatus& status, const std::str
                         {"min_time_s", p.minTime}};
   }
   j["peaks"] = peaks;
-  json failures = json::array(), reflexes = json::array();
-  for (const auto& e : sim.events())
-    (e.kind == ElementEvent::Kind::Failure ? failures : reflexes)
-        .push_back({{"element", e.element}, {"event", e.what}, {"time_s", e.time}});
+  json failures = json::array(), reflexes = json::array(), releases = json::array();
+  for (const auto& e : sim.events()) {
+    json& list = e.kind == ElementEvent::Kind::Failure  ? failures
+                 : e.kind == ElementEvent::Kind::Reflex ? reflexes
+                                                        : releases;
+    list.push_back({{"element", e.element}, {"event", e.what}, {"time_s", e.time}});
+  }
   j["ligament_failures"] = failures;
   j["reflexes"] = reflexes;
+  j["activation_releases"] = releases;
   j["model_notes"] = sim.model().notes;
   const EnergyBalance& e = sim.energy();
   j["energy_J"] = {{"kinetic", e.kinetic},

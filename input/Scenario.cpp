@@ -377,6 +377,8 @@ void readMuscles(const TomlReader& t, Model& m, const LowerLimbShapes& shapes) {
     o.brakingPeak = t.quantity("braking_peak", dim::time, o.brakingStart + o.brakingPeak);
     if (o.brakingPeak <= o.brakingStart) t.fail("braking_peak", "must come after braking_start");
     o.releaseAtFemurForcePeak = t.boolean("release_at_femur_force_peak", false);
+    o.releaseThreshold = t.quantity("release_threshold", dim::force, o.releaseThreshold);
+    if (o.releaseThreshold <= 0) t.fail("release_threshold", "must be a positive force");
   }
   o.reflexThresholdStrain = t.number("reflex_threshold", o.reflexThresholdStrain);
   if (o.reflexThresholdStrain <= 0) t.fail("reflex_threshold", "must be a positive fibre strain");

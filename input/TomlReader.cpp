@@ -160,7 +160,7 @@ std::string TomlReader::choice(const std::string& key,
   if (!has(key)) {
     std::string all;
     for (const auto& o : options) all += (all.empty() ? "" : ", ") + ("\"" + o + "\"");
-    fail(key, "missing key; expected one of " + all);
+    fail(key, "missing key: expected one of " + all);
   }
   return choice(key, options, "");
 }

@@ -297,7 +297,8 @@ void HillMuscle::release(double* h, double t) const {
 void HillMuscle::listEvents(const double* h, std::vector<ElementEvent>& out) const {
   if (h[1] >= 0.0)
     out.push_back({name(), "stretch reflex triggered", h[1], ElementEvent::Kind::Reflex});
-  if (h[9] >= 0.0) out.push_back({name(), "activation released", h[9], ElementEvent::Kind::Reflex});
+  if (h[9] >= 0.0)
+    out.push_back({name(), "activation released", h[9], ElementEvent::Kind::Release});
 }
 
 }  // namespace legsim

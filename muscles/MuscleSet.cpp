@@ -136,15 +136,16 @@ void checkForceVelocityStability(const HillMuscleParams& p, const Model& model,
     return;
   }
   double a = std::max(p.initialActivation, p.reflex.enabled ? p.reflex.excitation : 0.0);
+  for (double u : p.profile.excitation) a = std::max(a, u);  // the largest excitation ahead
   double c = a * p.maxForce * 5.0 / p.maxVelocity;
   double limit = 2.0 * lightest / c;
   if (model.timeStep < limit) return;
   std::snprintf(
       note, sizeof note,
       "%s: the time step %.3g ms exceeds %.3g ms, the stability limit of its force-velocity "
-      "damping (%.0f N*s/m on a %.3g kg body); expect divergence, use a shorter step or "
-      "compliant tendons",
-      p.name.c_str(), model.timeStep * 1e3, limit * 1e3, c, lightest);
+      "damping (%.0f N*s/m on a %.3g kg body); expect divergence, use a shorter step%s",
+      p.name.c_str(), model.timeStep * 1e3, limit * 1e3, c, lightest,
+      p.tendonSlackLength > 0.0 ? " or compliant tendons" : "");
   notes.push_back(note);
 }
 
@@ -174,9 +175,10 @@ void balance(const LegFrames& leg, std::vector<HillMuscleParams>& muscles, Model
   BalanceResult b = balanceStanding(model, leg, standing);
   char note[240];
   std::snprintf(note, sizeof note,
-                "%sstanding activations balanced to static equilibrium (largest joint moment left "
-                "%.3g N*m%s); changed from N_a:",
-                leg.prefix.c_str(), b.residual, b.feasible ? "" : ", NOT balanced");
+                "%s leg: standing activations balanced to static equilibrium (largest joint moment "
+                "left %.3g N*m%s); changed from N_a:",
+                leg.prefix.substr(0, leg.prefix.size() - 1).c_str(), b.residual,
+                b.feasible ? "" : ", NOT balanced");
   std::string text = note;
   size_t k = 0;
   for (auto& p : muscles) {
@@ -249,14 +251,16 @@ void addMuscleSet(const MuscleSetOptions& o, const LowerLimbShapes& shapes, Mode
       legMuscles.push_back(std::move(p));
     }
     if (o.state == MuscleState::Unaware && o.balanceStanding) balance(leg, legMuscles, model);
-    Model::ReleaseRule release{leg.prefix + "femur.upper.axial_force", 500.0, 0.95, {}};
+    Model::ReleaseRule release{
+        leg.prefix + "femur.upper.axial_force", o.releaseThreshold, 0.95, {}};
     for (auto& p : legMuscles) {
       checkForceVelocityStability(p, model, model.notes);
       release.elements.push_back(static_cast<int>(model.elements.size()));
       model.elements.push_back(std::make_unique<HillMuscle>(std::move(p)));
     }
     // Li 2021 releases the activation once the femur force has peaked: here when the upper femur
-    // section's axial force, having passed 500 N, falls to 95 % of its largest value.
+    // section's axial force, having passed the threshold (2 kN by default, above the ~1 kN of
+    // braking alone, so that the crash's peak counts), falls to 95 % of its largest value.
     if (o.state == MuscleState::Braking && o.releaseAtFemurForcePeak)
       model.releases.push_back(std::move(release));
   }

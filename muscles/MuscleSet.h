@@ -38,6 +38,7 @@ struct MuscleSetOptions {
   // assumption), per leg.
   double brakingStart = 0.0, brakingPeak = 0.0307;  // s
   bool releaseAtFemurForcePeak = false;
+  double releaseThreshold = 2000.0;  // N: the femur force must exceed this before a peak counts
   // Per-muscle excitation tables (by the set's muscle name), replacing the state's level.
   std::map<std::string, ExcitationProfile> profiles;
 };

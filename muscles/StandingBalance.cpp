@@ -68,6 +68,10 @@ BalanceResult balanceStanding(const Model& model, const LegFrames& leg,
     HillMuscle muscle(p);
     double fibre = 0.0, cosAlpha = 0.0;
     muscle.fibreGeometry(p.path.length(*sys), fibre, cosAlpha);
+    if (p.compliantTendon) {  // the fibre where its tendon holds it at the starting activation
+      fibre = muscle.equilibriumFibreLength(p.path.length(*sys), p.initialActivation);
+      cosAlpha = muscle.cosPennation(fibre);
+    }
     double l = fibre / p.optimalLength;
     active(j) = p.maxForce * forceLength(l, p.shape.widthCsh) * cosAlpha;
     passive(j) = p.maxForce * passiveForce(l, p.shape) * cosAlpha;

@@ -7,7 +7,7 @@ EnergyReport AppliedLoad::apply(RigidSystem& sys, double* h, const StepContext& 
   sys.addForceAtPoint(s_.body, f, sys.pointWorld(s_.body, s_.p_B));
   EnergyReport r;
   r.inputPower = f.dot(sys.pointVelocity(s_.body, s_.p_B));
-  h[0] += r.inputPower * ctx.h;  // the same left-rectangle sum as the simulation's input work
+  h[0] += r.inputPower * ctx.h;  // left-rectangle sum; the energy balance uses the trapezoid
   return r;
 }
 
