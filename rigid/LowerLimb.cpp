@@ -371,12 +371,16 @@ class LegBuilder {
         makeCapsule(s_.prefix + "calf", tibia_[1], alongT(0.22), alongT(0.78), r(0.37)));
     shapes_.flesh.push_back(
         makeCapsule(s_.prefix + "ankle", tibia_[2], alongT(0.82), alongT(0.97), r(0.23)));
-    // Soles: heel and the first and fifth metatarsal heads, 20 mm spheres whose lowest points lie
-    // at the ankle height of 0.039 x stature below the ankle centre (Winter 2009, Fig. 4.1).
+    // Soles: the heel (two points 40 mm apart: a heel is 60-70 mm wide, and one heel point let the
+    // standing foot roll on the line to a metatarsal head) and the first and fifth metatarsal
+    // heads, 20 mm spheres whose lowest points lie at the ankle height of 0.039 x stature below
+    // the ankle centre (Winter 2009, Fig. 4.1).
     double rs = 0.02, y = -(0.039 * o_.stature - rs);
     Vec3 heel = mirror(kHeel * sFoot_, s_.z);
-    shapes_.soles.push_back(
-        makeSphere(s_.prefix + "heel", foot_body_, Vec3(heel.x() + rs, y, heel.z()), rs));
+    shapes_.soles.push_back(makeSphere(s_.prefix + "heel_medial", foot_body_,
+                                       Vec3(heel.x() + rs, y, heel.z() - s_.z * 0.02), rs));
+    shapes_.soles.push_back(makeSphere(s_.prefix + "heel_lateral", foot_body_,
+                                       Vec3(heel.x() + rs, y, heel.z() + s_.z * 0.02), rs));
     shapes_.soles.push_back(makeSphere(s_.prefix + "mt1", foot_body_,
                                        mirror(Vec3(0.13 * sFoot_, y, -0.025), s_.z), rs));
     shapes_.soles.push_back(
