@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rigid/Fixtures.h"
+
 namespace legsim {
 
 namespace {
@@ -56,6 +58,58 @@ std::vector<std::vector<double>> momentArms(const Model& model, const LegFrames&
   return r;
 }
 
+// The moments that the muscles must supply about each joint axis: those of gravity and the applied
+// loads on everything above the joint (the foot stands on the ground), about the axis. The pelvis
+// passes its weight and loads to the femur through the hip centre; its moments are left to what
+// holds it (a no_rotation fixture, or the upper body), so the hip axes get none.
+std::vector<double> standingJointLoads(const Model& model, const LegFrames& leg) {
+  auto initial = makeInitialSystem(model);
+  const RigidSystem& sys = *initial;
+  auto axes = jointAxes(sys, leg);
+  std::vector<int> thigh{leg.femur[0], leg.femur[1], leg.femur[2], leg.patella};
+  std::vector<int> shank{leg.tibia[0], leg.tibia[1], leg.tibia[2]};
+  // Force through the hip centre: the weight of the bodies not in the leg and the loads on them.
+  Vec3 hipForce = Vec3::Zero();
+  std::vector<bool> inLeg(model.bodies.size(), false);
+  for (int b : thigh) inLeg[b] = true;
+  for (int b : shank) inLeg[b] = true;
+  inLeg[leg.foot] = true;
+  for (size_t b = 0; b < model.bodies.size(); ++b)
+    if (!inLeg[b] && !model.bodies[b].kinematic && model.bodies[b].gravity)
+      hipForce += model.bodies[b].inertia.mass * model.gravity;
+  std::vector<std::pair<Vec3, Vec3>> forces;  // (point, force) on the leg
+  for (const auto& e : model.elements)
+    if (auto* load = dynamic_cast<const AppliedLoad*>(e.get())) {
+      const auto& s = load->spec();
+      Vec3 f = s.followsBody ? Vec3(sys.R_WB(s.body) * s.force) : s.force;
+      if (s.body >= 0 && inLeg[s.body])
+        forces.emplace_back(sys.pointWorld(s.body, s.p_B), f);
+      else if (s.body >= 0)
+        hipForce += f;  // loads on the pelvis or upper body reach the leg at the hip
+    }
+  forces.emplace_back(sys.p_WB(leg.femur[0]), hipForce);
+  auto weights = [&](const std::vector<int>& bodies) {
+    for (int b : bodies)
+      forces.emplace_back(sys.comPosition(b), model.bodies[b].inertia.mass * model.gravity);
+  };
+  Eigen::VectorXd m = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(axes.size()));
+  weights(thigh);
+  auto momentAbout = [&](const JointAxis& j) {
+    double sum = 0.0;
+    for (const auto& [p, f] : forces) sum += (p - j.centre).cross(f).dot(j.axis);
+    return sum;
+  };
+  // Axes 3-4 (knee): the thigh side above; axes 5-6 (ankle): thigh and shank above.
+  m(3) = momentAbout(axes[3]);
+  m(4) = momentAbout(axes[4]);
+  weights(shank);
+  m(5) = momentAbout(axes[5]);
+  m(6) = momentAbout(axes[6]);
+  // Turning the proximal side by +d about an axis shortens a muscle by -r d, so the muscles act on
+  // it with -sum(r T); its equilibrium, -sum(r T) + M_proximal = 0, asks sum(r T) = M_proximal.
+  return {m.data(), m.data() + m.size()};
+}
+
 BalanceResult balanceStanding(const Model& model, const LegFrames& leg,
                               const std::vector<HillMuscleParams>& muscles) {
   auto sys = makeInitialSystem(model);
@@ -81,7 +135,8 @@ BalanceResult balanceStanding(const Model& model, const LegFrames& leg,
   for (int k = 0; k < m; ++k)
     for (int j = 0; j < n; ++j) R(k, j) = r[k][j];
   Eigen::MatrixXd A = R * active.asDiagonal();
-  Eigen::VectorXd b = -R * passive;
+  std::vector<double> loads = standingJointLoads(model, leg);
+  Eigen::VectorXd b = Eigen::Map<Eigen::VectorXd>(loads.data(), m) - R * passive;
   const double lo = muscles.front().shape.minActivation, hi = 1.0;
   // Active set: muscles held at a bound (X); the free ones (F) solve the equality-constrained
   // least squares  min |a_F - a0_F|^2  s.t.  A_F a_F = b - A_X a_X,  a_F = a0_F + A_F^T lambda.

@@ -27,6 +27,11 @@ struct BalanceResult {
 std::vector<std::vector<double>> momentArms(const Model& model, const LegFrames& leg,
                                             const std::vector<HillMuscleParams>& muscles);
 
+// The moments (N*m) the muscles must supply about those axes: gravity and the loads on what is
+// above each joint (the foot stands on the ground); the pelvis passes its weight and loads on
+// through the hip centre and its moments to what holds it, so the hip axes get none.
+std::vector<double> standingJointLoads(const Model& model, const LegFrames& leg);
+
 BalanceResult balanceStanding(const Model& model, const LegFrames& leg,
                               const std::vector<HillMuscleParams>& muscles);
 

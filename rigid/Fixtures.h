@@ -30,6 +30,7 @@ struct AppliedLoadSpec {
 class AppliedLoad final : public ForceElement {
  public:
   explicit AppliedLoad(const AppliedLoadSpec& s) : ForceElement(s.name), s_(s) {}
+  const AppliedLoadSpec& spec() const { return s_; }
   // History: [work done so far, J]; channel <name>.work.
   int historySize() const override { return 1; }
   EnergyReport apply(RigidSystem& sys, double* history, const StepContext& ctx) const override;

@@ -333,13 +333,21 @@ class LegBuilder {
           std::array{flex, mirrorRange(add), mirrorRange(rot)}));
     }
     // Knee flexion stop (thigh-calf contact): ToyLanding knee lower limit, 120 deg, 10 N*m/deg, 10
-    // deg, 0.25 N*m*s/deg. Varus/valgus and rotation are left to the ligaments; the 30 deg upper
-    // bound is only a last stop far beyond the hyperextension that the cruciates and capsule allow.
-    CapsuleAxis kneeFlex{-120 * kDeg, 30 * kDeg, 10 / kDeg, 10 * kDeg, 0.25 / kDeg, 0.0};
+    // deg, 0.25 N*m*s/deg. Extension stop at full extension: the SoccerKick model's upper knee
+    // limit, 0 deg, 200 N*m/deg over 2 deg, 0.10 N*m*s/deg (parameters.md §3.5; DynamicJumper and
+    // ToyLanding also stop the knee near 0 deg). The Lenhart posterior capsule alone gave about 4
+    // N*m at 10 deg of hyperextension against some 30 N*m from a standing load. The two stops have
+    // different stiffnesses, so each is its own capsule element. Varus/valgus and rotation are left
+    // to the ligaments. (Cardan z of the tibia in the femur: - flexion, + hyperextension.)
+    CapsuleAxis kneeFlex{-120 * kDeg, kPi, 10 / kDeg, 10 * kDeg, 0.25 / kDeg, 0.0};
+    CapsuleAxis kneeExt{-kPi, 0.0, 200 / kDeg, 2 * kDeg, 0.10 / kDeg, 0.0};
     CapsuleAxis free{-kPi, kPi, 0.0, 2 * kDeg, 0.0, 0.0};
     m_.elements.push_back(std::make_unique<JointCapsule>(
         s_.prefix + "knee.flexion_stop", femur_[2], Mat3::Identity(), tibia_[0], Mat3::Identity(),
         std::array{kneeFlex, free, free}));
+    m_.elements.push_back(std::make_unique<JointCapsule>(
+        s_.prefix + "knee.extension_stop", femur_[2], Mat3::Identity(), tibia_[0], Mat3::Identity(),
+        std::array{kneeExt, free, free}));
     m_.elements.push_back(std::make_unique<ArticularBushing>(
         s_.prefix + "ankle.articulation",
         BushingParams{tibia_[2], foot_body_, ankle_T_, Vec3::Zero(), kJointK, kJointC}));

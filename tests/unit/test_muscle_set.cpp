@@ -121,7 +121,8 @@ TEST(MuscleSet, StandingActivationsAreBalancedAndBounded) {
 }
 
 TEST(MuscleSet, BalancedStandingMomentsCancelAboutEveryJointAxis) {
-  // Independent of the solver: the moment arms times the muscle forces at the balanced activations.
+  // Independent of the solver: the moment arms times the muscle forces at the balanced activations
+  // equal the moments of gravity and the load above each joint (none at the hip).
   auto m = loadScenario(scenario("soni2006_set_a", "S1"), "muscles.toml");
   auto sys = makeInitialSystem(*m);
   std::vector<HillMuscleParams> right;
@@ -134,8 +135,9 @@ TEST(MuscleSet, BalancedStandingMomentsCancelAboutEveryJointAxis) {
   o.upperBody = false;
   shapes = buildLowerLimb(o, again);
   auto r = momentArms(*m, shapes.legs[0], right);
+  auto loads = standingJointLoads(*m, shapes.legs[0]);
   for (size_t k = 0; k < r.size(); ++k) {
-    double moment = 0.0, scale = 0.0;
+    double moment = -loads[k], scale = std::abs(loads[k]);
     for (size_t j = 0; j < right.size(); ++j) {
       HillMuscle muscle(right[j]);
       double fibre = 0.0, cosAlpha = 0.0;

@@ -4,6 +4,7 @@
 // here the direction is checked (the factor is reported in docs/status.md, not tuned).
 #include <gtest/gtest.h>
 
+#include "core/Math.h"
 #include "support/ScenarioRun.h"
 
 using legsim::testing::ScenarioRun;
@@ -31,4 +32,20 @@ TEST(MuscleStates, ActivationLowersKneeShearAndAclForceBelowTheKnee) {
   EXPECT_GT(unaware.shear, bracing.shear);
   EXPECT_GT(cadaver.acl, unaware.acl);
   EXPECT_GT(cadaver.acl, bracing.acl);
+}
+
+TEST(MuscleStates, UnawareStandingHoldsHalfASecond) {
+  // Issue 3: S1 quiet standing holds upright for at least 0.5 s under gravity with the 250 N load,
+  // the knee angle drifting less than 2 deg (measured: within 1.2 deg; the ankle leans slowly
+  // forward, 7 deg at 0.5 s, which the knee requirement leaves open).
+  ScenarioRun run("pedestrian_below_knee_s1",
+                  {"impactors[0].speed=\"0 m/s\"", "simulation.end_time=\"500 ms\""});
+  double worst = 0.0;
+  int flexion = run.channel("right.knee.flexion");
+  run.run(-1.0, [&](const legsim::Simulation& s) {
+    worst = std::max(worst, std::abs(s.recorder().currentValues()[flexion]));
+  });
+  EXPECT_LT(worst, 2.0 * legsim::kDeg) << worst / legsim::kDeg << " deg";
+  EXPECT_TRUE(run.firstFailures().empty()) << run.firstToFail();
+  EXPECT_NEAR(run.sim().time(), 0.5, 1e-9);
 }
