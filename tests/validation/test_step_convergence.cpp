@@ -20,7 +20,7 @@ TEST(StepConvergence, KajzerBending20kmhPeakBendingAngle) {
   auto fine = runWithStep("kajzer_bending_20kmh", "0.05 ms");
   double a = coarse.extreme("right.knee.bending_angle"),
          b = fine.extreme("right.knee.bending_angle");
-  // Measured: -37.2 vs -37.4 deg (0.025 ms: -37.3 deg).
+  // Measured: -35.0 vs -35.4 deg (0.025 ms: -35.2 deg).
   EXPECT_NEAR(a, b, 1.0 * kDeg) << a / kDeg << " vs " << b / kDeg << " deg";
   EXPECT_NEAR(coarse.peak("impactor.force").maxValue, fine.peak("impactor.force").maxValue,
               0.02 * fine.peak("impactor.force").maxValue);
