@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/Error.h"
+#include "core/Spline.h"
 #include "injury/KneeMeasures.h"
 #include "input/CsvTable.h"
 #include "input/Embedded.h"
@@ -35,10 +36,12 @@ constexpr double kPfY[] = {-0.0108, -0.019,  -0.0263, -0.0322, -0.0367, -0.0395,
 constexpr double kPfRot[] = {0.00114,  -0.00629, -0.10558, -0.25368, -0.41424, -0.57905, -0.74724,
                              -0.91799, -1.09044, -1.26379, -1.43763, -1.61186, -1.78634};
 
-double interpolateKnots(const double* y, double flexion) {
-  double u = std::clamp(flexion / (10.0 * kDeg), 0.0, 12.0);
-  int i = std::min(static_cast<int>(u), 11);
-  return y[i] + (u - i) * (y[i + 1] - y[i]);
+// Rajagopal 2016 knots of the patellar tracking, every 10 deg from 0 to 120 deg (rad), interpolated
+// by OpenSim's SimmSpline.
+const std::vector<double> kKneeKnots{0,      0.1745, 0.3491, 0.5236, 0.6981, 0.8727, 1.0472,
+                                     1.2217, 1.3963, 1.5708, 1.7453, 1.9199, 2.0944};
+double patellaTrack(const double* y, double flexion) {
+  return Spline(kKneeKnots, std::vector<double>(y, y + 13))(flexion);
 }
 
 // Foot landmarks relative to the ankle centre (gait2392: calcn origin = heel; MTP joint), m.
@@ -148,6 +151,10 @@ class LegBuilder {
     // positive angle about +x or +y on the right, about -x or -y on the left (OpenSim convention).
     R_WF_ = o_.R_WPelvis * rotationZXY(Vec3(q.hipFlexion, z * q.hipAdduction, z * q.hipRotation));
     p_WF_ = o_.p_WPelvis + o_.R_WPelvis * hip_P_;
+    // The knee flexes about the Lenhart knee centre (the frames' common origin). Rajagopal's walker
+    // knee would add a screw-home rotation and small translations, but it drives our condyle
+    // spheres into the plateau (3.7 kN at 30 deg against 78 N), and the muscle moment arms agree
+    // with Rajagopal's within 8 % without it (tests/validation/test_muscle_moment_arms.cpp).
     R_WT_ = R_WF_ * rotationZXY(Vec3(-q.kneeFlexion, 0, 0));
     p_WT_ = p_WF_ + R_WF_ * knee_F_;
     R_WFoot_ =
@@ -192,9 +199,15 @@ class LegBuilder {
 
   void addPatella() {
     double flex = s_.posture.kneeFlexion;
-    Vec3 shift(interpolateKnots(kPfX, flex) - kPfX[0], interpolateKnots(kPfY, flex) - kPfY[0], 0.0);
-    double rot = interpolateKnots(kPfRot, flex) - kPfRot[0];
-    patellaInKnee_ = mirror(kPatellaInKnee * sKnee_, s_.z) + shift * sKnee_;
+    Vec3 shift(patellaTrack(kPfX, flex) - kPfX[0], patellaTrack(kPfY, flex) - kPfY[0], 0.0);
+    double rot = patellaTrack(kPfRot, flex) - kPfRot[0];
+    // The tracking turns the patella about Rajagopal's patella origin (its pf joint translations at
+    // 0 deg, in our frames scaled like the femur: tools/make_muscle_sets.py), not about Lenhart's
+    // frame origin that our patella body uses: move the body's origin accordingly.
+    const Vec3 origin = Vec3(0.0524, -0.0108, 0.00275) * 0.917012;
+    Mat3 Rz = Eigen::AngleAxisd(rot, Vec3::UnitZ()).toRotationMatrix();
+    Vec3 unscaled = origin + shift + Rz * (kPatellaInKnee - origin);
+    patellaInKnee_ = mirror(unscaled * sKnee_, s_.z);
     BodyInertia in;
     in.mass = kPatellaMassFraction * o_.bodyMass;
     double inertiaScale = in.mass / 0.0862 * sKnee_ * sKnee_;  // Rajagopal 2016 patella inertia

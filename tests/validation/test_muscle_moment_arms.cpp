@@ -1,10 +1,11 @@
 // Muscle moment arms of the shipped paths against the Rajagopal 2016 model's own geometry and joint
 // kinematics (tests/validation/data/rajagopal2016_moment_arms.csv, made by
 // tools/make_muscle_sets.py moment-arms: straight segments, no wrapping, in Rajagopal's frames).
-// Our paths are mapped into the Lenhart 2015 frames and scaled to the 77 kg, 1.75 m model, and our
-// knee turns about a fixed centre where Rajagopal's walker knee translates; so moment arms are
-// compared after dividing by the scale of the segment that carries the insertion relative to the
-// Rajagopal segment, within the 10 %.
+// Our paths are mapped into the Lenhart 2015 frames and scaled to the 77 kg, 1.75 m model; our knee
+// flexes about the Lenhart knee centre (Rajagopal's walker knee also turns and translates a little)
+// with Rajagopal's patellar tracking. Moment arms are compared after dividing by the scale of our
+// segment relative to Rajagopal's, within the 10 % (measured: 1.01-1.08 at the knee,
+// 0.99-1.02 at the ankle, 1.01-1.02 at the hip).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -86,10 +87,6 @@ TEST(MuscleMomentArms, WithinTenPercentOfRajagopal2016) {
     double ratio = ours / r.momentArm;
     std::printf("  %-24s %-18s %4.0f deg: ours (scaled back) %6.2f mm, Rajagopal %6.2f mm, %.3f\n",
                 r.muscle.c_str(), key.c_str(), r.deg, ours * 1e3, r.momentArm * 1e3, ratio);
-    // Our knee turns about a fixed centre; Rajagopal's walker knee translates the tibia with
-    // flexion. The quadriceps agree near 15 deg only (measured ratios 1.15-1.27 at 0 deg, 0.73-0.78
-    // at 30 deg, 0.58-0.63 at 45 deg): a known gap (docs/status.md), checked where the knees agree.
-    if (key == "knee_flexion" && r.deg != 15.0) continue;
     EXPECT_NEAR(ratio, 1.0, 0.10) << r.muscle << " about " << key << " at " << r.deg << " deg";
   }
 }
