@@ -380,6 +380,9 @@ void readMuscles(const TomlReader& t, Model& m, const LowerLimbShapes& shapes) {
     o.releaseThreshold = t.quantity("release_threshold", dim::force, o.releaseThreshold);
     if (o.releaseThreshold <= 0) t.fail("release_threshold", "must be a positive force");
   }
+  o.reflexThresholdSet = t.has("reflex_threshold");
+  o.reflexDelaySet = t.has("reflex_delay");
+  o.reflexExcitationSet = t.has("reflex_excitation");
   o.reflexThresholdStrain = t.number("reflex_threshold", o.reflexThresholdStrain);
   if (o.reflexThresholdStrain <= 0) t.fail("reflex_threshold", "must be a positive fibre strain");
   o.reflexDelay = t.quantity("reflex_delay", dim::time, o.reflexDelay);

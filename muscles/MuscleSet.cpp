@@ -149,6 +149,22 @@ void checkForceVelocityStability(const HillMuscleParams& p, const Model& model,
   notes.push_back(note);
 }
 
+// The muscle's stretch reflex: its row of data/muscles/stretch_reflex.csv, each value replaced by
+// the scenario's when the scenario sets it.
+StretchReflex reflexOf(const std::string& muscle, const MuscleSetOptions& o) {
+  const std::string file = "data/muscles/stretch_reflex.csv";
+  static const CsvTable t(embeddedFile(file), file);
+  StretchReflex r{true, o.reflexThresholdStrain, o.reflexDelay, o.reflexExcitation};
+  for (size_t i = 0; i < t.rows(); ++i) {
+    if (t.text(i, "muscle") != muscle) continue;
+    if (!o.reflexThresholdSet) r.thresholdStrain = t.number(i, "threshold_strain");
+    if (!o.reflexDelaySet) r.delay = t.number(i, "delay_s");
+    if (!o.reflexExcitationSet) r.excitation = t.number(i, "excitation");
+    return r;
+  }
+  throw InputError(file + ": no row for muscle " + muscle);
+}
+
 // Li 2021's braking levels for one muscle, as an excitation profile (empty: the muscle rests).
 ExcitationProfile brakingProfile(const std::string& muscle, const MuscleSetOptions& o,
                                  std::vector<std::string>& notes, const std::string& prefix) {
@@ -231,7 +247,7 @@ void addMuscleSet(const MuscleSetOptions& o, const LowerLimbShapes& shapes, Mode
         case MuscleState::Unaware:
           p.initialActivation =
               bars ? t.number(r, "standing_activation") : standingActivation(name, setA);
-          p.reflex = {true, o.reflexThresholdStrain, o.reflexDelay, o.reflexExcitation};
+          p.reflex = reflexOf(name, o);
           break;
         case MuscleState::Bracing:
           p.initialActivation = 1.0;

@@ -23,9 +23,12 @@ enum class MuscleState { Unaware, Bracing, Cadaver, Braking };
 struct MuscleSetOptions {
   std::string set;  // "soni2006_set_a" or "mo2018_set_b"
   MuscleState state = MuscleState::Unaware;
-  double reflexThresholdStrain = 0.01;  // S1 only; see HillMuscle.h
-  double reflexDelay = 0.020;           // s, Soni 2007
+  // S1 only; see HillMuscle.h. Per muscle from data/muscles/stretch_reflex.csv unless the scenario
+  // sets them (then for every muscle).
+  double reflexThresholdStrain = 0.01;
+  double reflexDelay = 0.020;  // s, Soni 2007
   double reflexExcitation = 1.0;
+  bool reflexThresholdSet = false, reflexDelaySet = false, reflexExcitationSet = false;
   double fastFibreFraction = 0.5;  // C_fast of Winters' V_max, the same for every muscle
   // S1: move the standing activations N_a to the nearest static equilibrium (StandingBalance.h).
   bool balanceStanding = true;

@@ -195,3 +195,19 @@ TEST(MuscleSet, BrakingFollowsLi2021AndCapsAbove100Percent) {
   EXPECT_EQ(released->releases[0].channel, "right.femur.upper.axial_force");
   EXPECT_EQ(released->releases[0].elements.size(), 40u);
 }
+
+TEST(MuscleSet, ReflexParametersComeFromTheDataUnlessTheScenarioSetsThem) {
+  auto fromData = loadScenario(scenario("soni2006_set_a", "S1"), "muscles.toml");
+  for (const HillMuscle* h : muscles(*fromData)) {
+    EXPECT_DOUBLE_EQ(h->params().reflex.thresholdStrain, 0.01);  // data/muscles/stretch_reflex.csv
+    EXPECT_DOUBLE_EQ(h->params().reflex.delay, 0.020);
+  }
+  auto overridden =
+      loadScenario(scenario("soni2006_set_a", "S1"), "muscles.toml",
+                   {"muscles.reflex_threshold=0.05", "muscles.reflex_delay=\"30 ms\""});
+  for (const HillMuscle* h : muscles(*overridden)) {
+    EXPECT_DOUBLE_EQ(h->params().reflex.thresholdStrain, 0.05);
+    EXPECT_DOUBLE_EQ(h->params().reflex.delay, 0.030);
+    EXPECT_DOUBLE_EQ(h->params().reflex.excitation, 1.0);  // still from the data
+  }
+}
