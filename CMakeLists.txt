@@ -68,6 +68,7 @@ add_library(legsim_lib STATIC
   muscles/StandingBalance.cpp
   injury/KneeMeasures.cpp
   injury/Summary.cpp
+  injury/CfcFilter.cpp
   input/TomlReader.cpp
   input/Scenario.cpp
   input/Embedded.cpp
