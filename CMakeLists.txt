@@ -69,6 +69,7 @@ add_library(legsim_lib STATIC
   injury/KneeMeasures.cpp
   injury/Summary.cpp
   injury/CfcFilter.cpp
+  injury/Criteria.cpp
   input/TomlReader.cpp
   input/Scenario.cpp
   input/Embedded.cpp

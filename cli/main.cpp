@@ -8,6 +8,7 @@
 
 #include "core/Error.h"
 #include "core/Simulation.h"
+#include "injury/Criteria.h"
 #include "injury/Summary.h"
 #include "input/Scenario.h"
 
@@ -29,6 +30,7 @@ int runScenario(const std::string& scenario, const std::string& outDir,
               << "/run.log\n";
   Simulation sim(*model);
   sim.recorder().open(outDir + "/channels.csv");
+  sim.recorder().keepHistory(criteriaChannels({"right.", "left."}));
   RunStatus status;
   auto start = std::chrono::steady_clock::now();
   auto lastReport = start;

@@ -1,5 +1,6 @@
 #include "core/Channels.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -39,6 +40,21 @@ void ChannelRecorder::updatePeaks(double t) {
     if (!p.seen || v < p.minValue) p.minValue = v, p.minTime = t;
     p.seen = true;
   }
+  if (kept_.empty()) return;
+  historyTimes_.push_back(t);
+  for (int c : kept_) histories_[c].push_back(values_[c]);
+}
+
+void ChannelRecorder::keepHistory(const std::vector<std::string>& names) {
+  histories_.resize(specs_.size());
+  for (const auto& n : names)
+    if (int c = find(n); c >= 0 && std::find(kept_.begin(), kept_.end(), c) == kept_.end())
+      kept_.push_back(c);
+}
+
+const std::vector<double>& ChannelRecorder::history(int channel) const {
+  static const std::vector<double> none;
+  return channel >= 0 && channel < static_cast<int>(histories_.size()) ? histories_[channel] : none;
 }
 
 void ChannelRecorder::writeRow(double t) {

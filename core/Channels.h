@@ -33,7 +33,12 @@ class ChannelRecorder {
 
   // Opens channels.csv and writes the header "time [s],name [unit],...". Throws std::runtime_error.
   void open(const std::string& path);
-  void updatePeaks(double t);
+  void updatePeaks(double t);  // also appends the kept histories
+  // Keeps the per-step history of the named channels (those present), for criteria that need a
+  // whole signal (filtering, Tibia Index); history(i) is empty for channels not kept.
+  void keepHistory(const std::vector<std::string>& names);
+  const std::vector<double>& historyTimes() const { return historyTimes_; }
+  const std::vector<double>& history(int channel) const;
   void writeRow(double t);  // flushed so that a crash keeps what was written
   void close();
   ~ChannelRecorder() { close(); }
@@ -42,6 +47,9 @@ class ChannelRecorder {
   std::vector<ChannelSpec> specs_;
   std::vector<double> values_;
   std::vector<ChannelPeak> peaks_;
+  std::vector<int> kept_;                       // channel indices with a history
+  std::vector<std::vector<double>> histories_;  // per channel (empty when not kept)
+  std::vector<double> historyTimes_;
   std::FILE* file_ = nullptr;
   int rowsSinceFlush_ = 0;
 };

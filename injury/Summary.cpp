@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "injury/Criteria.h"
+
 namespace legsim {
 namespace {
 
@@ -71,6 +73,16 @@ void writeSummary(const Simulation& sim, const RunStatus& status, const std::str
   j["reflexes"] = reflexes;
   j["activation_releases"] = releases;
   j["model_notes"] = sim.model().notes;
+  json criteria = json::array();
+  for (const auto& c : evaluateCriteria(sim.recorder(), {"right.", "left."}))
+    criteria.push_back({{"name", c.name},
+                        {"value", c.value},
+                        {"unit", c.unit},
+                        {"time_s", c.time},
+                        {"threshold", c.threshold},
+                        {"source", c.source}});
+  j["criteria"] = criteria;
+  if (std::string note = criteriaNote(sim.recorder()); !note.empty()) j["criteria_note"] = note;
   const EnergyBalance& e = sim.energy();
   j["energy_J"] = {{"kinetic", e.kinetic},
                    {"gravity", e.gravity},
@@ -131,6 +143,15 @@ std::string summaryTable(const Simulation& sim, const RunStatus& status) {
   for (const auto& [element, f] : first) {
     std::snprintf(line, sizeof line, "  %-44s %4d fibre(s), first at %6.1f ms\n",
                   (element + " failed").c_str(), f.first, f.second * 1e3);
+    os << line;
+  }
+  for (const auto& c : evaluateCriteria(sim.recorder(), {"right.", "left."})) {
+    if (c.name.find("tibia_index_revised") == std::string::npos &&
+        c.name.find("axial_compression") == std::string::npos)
+      continue;
+    bool force = c.unit == "N";
+    std::snprintf(line, sizeof line, "  %-44s %10.*f %-4s at %6.1f ms (limit %g)\n", c.name.c_str(),
+                  force ? 0 : 2, c.value, force ? "N" : "", c.time * 1e3, c.threshold);
     os << line;
   }
   std::snprintf(line, sizeof line,

@@ -1,0 +1,101 @@
+#include "injury/Criteria.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "injury/CfcFilter.h"
+
+namespace legsim {
+
+std::vector<double> tibiaIndex(const std::vector<double>& moment, const std::vector<double>& axial,
+                               const TibiaIndexConstants& c) {
+  std::vector<double> ti(moment.size());
+  for (size_t i = 0; i < ti.size(); ++i)
+    ti[i] = std::abs(moment[i] / c.criticalMoment) + std::abs(axial[i] / c.criticalForce);
+  return ti;
+}
+
+double kthRiskAis2(double f) { return 1.0 / (1.0 + std::exp(5.7949 - 0.5196 * f)); }
+double kthRiskAis3(double f) { return 1.0 / (1.0 + std::exp(4.9795 - 0.326 * f)); }
+
+std::vector<std::string> criteriaChannels(const std::vector<std::string>& legs) {
+  std::vector<std::string> out;
+  for (const auto& leg : legs)
+    for (const char* section : {"tibia.upper", "tibia.lower", "femur.upper", "femur.lower"})
+      for (const char* q : {".axial_force", ".bending_moment"}) out.push_back(leg + section + q);
+  return out;
+}
+
+namespace {
+
+constexpr double kCfc = 600.0;  // SAE J211 / ISO 6487 class for femur and tibia loads
+
+struct Signal {
+  std::vector<double> v;
+  bool ok = false;
+};
+
+Signal filtered(const ChannelRecorder& rec, const std::string& name) {
+  const auto& t = rec.historyTimes();
+  const auto& h = rec.history(rec.find(name));
+  if (h.size() < 3 || t.size() != h.size()) return {};
+  double rate = (static_cast<double>(t.size()) - 1.0) / (t.back() - t.front());
+  if (rate < 10.0 * kCfc) return {};  // too coarse a step for CFC 600 (see criteriaNote)
+  return {cfcFilter(h, rate, kCfc), true};
+}
+
+// Largest value and its sample index.
+std::pair<double, size_t> peakOf(const std::vector<double>& v, bool smallest = false) {
+  size_t k = 0;
+  for (size_t i = 1; i < v.size(); ++i)
+    if (smallest ? v[i] < v[k] : v[i] > v[k]) k = i;
+  return {v[k], k};
+}
+
+}  // namespace
+
+std::string criteriaNote(const ChannelRecorder& rec) {
+  const auto& t = rec.historyTimes();
+  if (t.size() < 3) return "no load-cell history was kept";
+  double rate = (static_cast<double>(t.size()) - 1.0) / (t.back() - t.front());
+  if (rate >= 10.0 * kCfc) return "";
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "criteria not evaluated: CFC 600 needs at least 6000 samples per second, the time "
+                "step gives %.0f",
+                rate);
+  return text;
+}
+
+std::vector<Criterion> evaluateCriteria(const ChannelRecorder& rec,
+                                        const std::vector<std::string>& legs) {
+  std::vector<Criterion> out;
+  const auto& t = rec.historyTimes();
+  for (const auto& leg : legs) {
+    for (const char* section : {"tibia.upper", "tibia.lower"}) {
+      std::string base = leg + section;
+      Signal m = filtered(rec, base + ".bending_moment"), f = filtered(rec, base + ".axial_force");
+      if (!m.ok || !f.ok) continue;
+      for (const auto& c : {kTibiaIndexRevised, kTibiaIndexMertz}) {
+        auto [peak, k] = peakOf(tibiaIndex(m.v, f.v, c));
+        out.push_back({base + ".tibia_index_" + c.label, peak, t[k], "1", 1.0,
+                       std::string("Tibia Index, CFC 600; ") + c.source});
+      }
+    }
+    Signal femur = filtered(rec, leg + "femur.upper.axial_force");
+    if (femur.ok) {
+      auto [compression, k] = peakOf(femur.v, true);  // J211: compression is negative
+      double kn = std::max(0.0, -compression) / 1000.0;
+      out.push_back(
+          {leg + "femur.upper.axial_compression", std::max(0.0, -compression), t[k], "N", 10000.0,
+           "peak femur compression at the upper section, CFC 600; FMVSS 208 limit 10 kN"});
+      out.push_back({leg + "femur.kth_risk_ais2", kthRiskAis2(kn), t[k], "1", 0.0,
+                     "Kuppa 2001 knee-thigh-hip AIS2+ risk at the peak femur compression"});
+      out.push_back({leg + "femur.kth_risk_ais3", kthRiskAis3(kn), t[k], "1", 0.0,
+                     "Kuppa 2001 knee-thigh-hip AIS3+ risk at the peak femur compression"});
+    }
+  }
+  return out;
+}
+
+}  // namespace legsim
