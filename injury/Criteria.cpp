@@ -82,6 +82,45 @@ std::vector<Criterion> evaluateCriteria(const ChannelRecorder& rec,
                        std::string("Tibia Index, CFC 600; ") + c.source});
       }
     }
+    // Beside the legform limits (compared, not equated: a legform's knee is not a knee).
+    auto peakAbs = [&](const std::string& channel) -> std::pair<double, double> {
+      int c = rec.find(channel);
+      if (c < 0) return {-1.0, 0.0};
+      const ChannelPeak& p = rec.peak(c);
+      return std::abs(p.maxValue) >= std::abs(p.minValue)
+                 ? std::make_pair(std::abs(p.maxValue), p.maxTime)
+                 : std::make_pair(std::abs(p.minValue), p.minTime);
+    };
+    struct Limit {
+      const char* channel;
+      const char* name;
+      const char* unit;
+      double limit;
+      const char* source;
+    };
+    const Limit limits[] = {
+        {"knee.bending_angle", "knee.bending_angle_peak", "rad", 15.0 * 3.14159265358979 / 180.0,
+         "peak |knee bending angle|; EEVC WG17 legform limit 15 deg"},
+        {"knee.shear_displacement", "knee.shear_displacement_peak", "m", 0.006,
+         "peak |knee shear displacement|; EEVC WG17 legform limit 6 mm"},
+        {"MCL.max_elongation", "MCL.elongation_peak", "m", 0.022,
+         "largest MCL fibre elongation from t = 0; Flex-PLI MCL limit 22 mm"},
+        {"ACL.max_elongation", "ACL.elongation_peak", "m", 0.013,
+         "largest ACL fibre elongation from t = 0; Flex-PLI ACL/PCL limit 13 mm"},
+        {"PCL.max_elongation", "PCL.elongation_peak", "m", 0.013,
+         "largest PCL fibre elongation from t = 0; Flex-PLI ACL/PCL limit 13 mm"},
+    };
+    for (const auto& l : limits) {
+      auto [value, time] = peakAbs(leg + l.channel);
+      if (value >= 0.0) out.push_back({leg + l.name, value, time, l.unit, l.limit, l.source});
+    }
+    for (const char* section : {"tibia.upper", "tibia.lower"}) {
+      Signal m = filtered(rec, leg + section + ".bending_moment");
+      if (!m.ok) continue;
+      auto [peak, k] = peakOf(m.v);
+      out.push_back({leg + section + ".bending_moment_peak", peak, t[k], "N*m", 340.0,
+                     "resultant tibia bending moment, CFC 600; Flex-PLI tibia limit 340 N*m"});
+    }
     Signal femur = filtered(rec, leg + "femur.upper.axial_force");
     if (femur.ok) {
       auto [compression, k] = peakOf(femur.v, true);  // J211: compression is negative

@@ -27,7 +27,7 @@ Ligament::Ligament(std::string name, std::vector<LigamentFibreParams> fibres, in
   LEGSIM_ASSERT(rampSteps_ >= 1, "failure ramp needs at least one step");
 }
 
-int Ligament::historySize() const { return kPerFibre * static_cast<int>(fibres_.size()) + 3; }
+int Ligament::historySize() const { return kPerFibre * static_cast<int>(fibres_.size()) + 4; }
 
 void Ligament::initHistory(const RigidSystem& sys, double* h) const {
   for (size_t i = 0; i < fibres_.size(); ++i) {
@@ -35,7 +35,8 @@ void Ligament::initHistory(const RigidSystem& sys, double* h) const {
     const auto& p = fibres_[i];
     f[0] = 0.0;
     f[1] = -1.0;
-    f[2] = (p.path.length(sys) - p.slackLength) / p.slackLength;
+    f[5] = p.path.length(sys);
+    f[2] = (f[5] - p.slackLength) / p.slackLength;
     f[3] = 0.0;
     f[4] = 0.0;
   }
@@ -44,7 +45,7 @@ void Ligament::initHistory(const RigidSystem& sys, double* h) const {
 
 EnergyReport Ligament::apply(RigidSystem& sys, double* h, const StepContext& ctx) const {
   EnergyReport r;
-  double total = 0.0, maxStrain = -1e9;
+  double total = 0.0, maxStrain = -1e9, maxElongation = -1e9;
   int failed = 0;
   for (size_t i = 0; i < fibres_.size(); ++i) {
     const auto& p = fibres_[i];
@@ -76,12 +77,14 @@ EnergyReport Ligament::apply(RigidSystem& sys, double* h, const StepContext& ctx
     f[3] = tension;
     total += tension;
     maxStrain = std::max(maxStrain, e);
+    maxElongation = std::max(maxElongation, l - f[5]);
     if (damage >= 1.0) ++failed;
   }
   double* lig = h + kPerFibre * fibres_.size();
   lig[0] = total;
   lig[1] = maxStrain;
   lig[2] = failed;
+  lig[3] = maxElongation;
   return r;
 }
 
@@ -89,6 +92,7 @@ void Ligament::listChannels(std::vector<ChannelSpec>& out) const {
   out.push_back({name() + ".force", "N"});
   out.push_back({name() + ".max_strain", "1"});
   out.push_back({name() + ".failed_fibres", "1"});
+  out.push_back({name() + ".max_elongation", "m"});
 }
 
 void Ligament::sampleChannels(const double* h, double* out) const {
@@ -96,6 +100,7 @@ void Ligament::sampleChannels(const double* h, double* out) const {
   out[0] = lig[0];
   out[1] = lig[1];
   out[2] = lig[2];
+  out[3] = lig[3];
 }
 
 void Ligament::listEvents(const double* h, std::vector<ElementEvent>& out) const {

@@ -49,8 +49,9 @@ class Ligament final : public ForceElement {
 
  private:
   // History layout per fibre: [damage 0..1, failure time (-1 intact), last strain, last force,
-  // damage-dissipated energy]; then per ligament: [total force, max strain, failed count].
-  static constexpr int kPerFibre = 5;
+  // damage-dissipated energy, length at t = 0]; then per ligament: [total force, max strain,
+  // failed count, largest fibre elongation from t = 0].
+  static constexpr int kPerFibre = 6;
   std::vector<LigamentFibreParams> fibres_;
   int rampSteps_;
 };

@@ -42,10 +42,13 @@ TEST(Criteria, PeakOfAFilteredSyntheticLoad) {
     rec.updatePeaks(t);
   }
   auto criteria = evaluateCriteria(rec, {"right."});
-  ASSERT_EQ(criteria.size(), 2u);  // revised and Mertz at the upper tibia only
+  ASSERT_EQ(criteria.size(), 3u);  // TI revised and Mertz, and the bending moment, upper tibia
   EXPECT_EQ(criteria[0].name, "right.tibia.upper.tibia_index_revised");
   EXPECT_NEAR(criteria[0].value, 2.0, 0.01);
   EXPECT_NEAR(criteria[0].time, 0.015, 2e-4);
+  EXPECT_EQ(criteria[2].name, "right.tibia.upper.bending_moment_peak");
+  EXPECT_NEAR(criteria[2].value, 240.0, 1.0);
+  EXPECT_DOUBLE_EQ(criteria[2].threshold, 340.0);  // Flex-PLI
 }
 
 TEST(Criteria, ShippedScenarioSummaryHasThem) {
@@ -61,4 +64,17 @@ TEST(Criteria, ShippedScenarioSummaryHasThem) {
         "right.femur.upper.axial_compression", "right.femur.kth_risk_ais2"})
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
   for (const auto& c : criteria) EXPECT_FALSE(c.source.empty()) << c.name;
+}
+
+TEST(Criteria, LigamentElongationIsMeasuredFromTheStart) {
+  // A quiet standing knee: the elongation channels stay near zero, unlike the strain (the Lenhart
+  // bundles start pre-strained).
+  auto m = loadScenarioFile("pedestrian_below_knee_passive",
+                            {"impactors[0].speed=\"0 m/s\"", "simulation.end_time=\"10 ms\""});
+  Simulation sim(*m);
+  sim.run();
+  int e = sim.recorder().find("right.MCL.max_elongation");
+  ASSERT_GE(e, 0);
+  EXPECT_LT(std::abs(sim.recorder().peak(e).maxValue), 1e-3);
+  EXPECT_GT(sim.recorder().peak(sim.recorder().find("right.MCL.max_strain")).maxValue, 0.03);
 }
