@@ -70,6 +70,7 @@ add_library(legsim_lib STATIC
   injury/Summary.cpp
   injury/CfcFilter.cpp
   injury/Criteria.cpp
+  injury/Report.cpp
   input/TomlReader.cpp
   input/Scenario.cpp
   input/Embedded.cpp

@@ -9,6 +9,7 @@
 #include "core/Error.h"
 #include "core/Simulation.h"
 #include "injury/Criteria.h"
+#include "injury/Report.h"
 #include "injury/Summary.h"
 #include "input/Scenario.h"
 
@@ -55,9 +56,11 @@ int runScenario(const std::string& scenario, const std::string& outDir,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   sim.recorder().close();
   writeSummary(sim, status, outDir + "/summary.json");
+  writeReport(outDir);
   std::string table = summaryTable(sim, status);
   log << table;
-  std::cout << table << "outputs in " << outDir << "/ (channels.csv, summary.json, run.log)\n";
+  std::cout << table << "outputs in " << outDir
+            << "/ (channels.csv, summary.json, report.html, run.log)\n";
   if (!status.completed) {
     std::cerr << "legsim: " << status.message << "; outputs up to then are kept in " << outDir
               << "\n";

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "support/ScenarioRun.h"
 
@@ -55,8 +56,17 @@ TEST(Cli, RunWritesChannelsSummaryAndLog) {
   ASSERT_EQ(runCli("run kajzer_bending_20kmh --quiet --set 'simulation.end_time=\"10 ms\"' --out " +
                    dir.string() + " > /dev/null"),
             0);
-  for (const char* f : {"channels.csv", "summary.json", "run.log"})
+  for (const char* f : {"channels.csv", "summary.json", "run.log", "report.html"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  // The report holds every criterion of the summary and plots, and needs no network.
+  std::ifstream js(dir / "summary.json"), html(dir / "report.html");
+  auto summary = nlohmann::json::parse(js);
+  std::string report((std::istreambuf_iterator<char>(html)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(summary["criteria"].empty());
+  for (const auto& c : summary["criteria"])
+    EXPECT_NE(report.find(c["name"].get<std::string>()), std::string::npos) << c["name"];
+  EXPECT_NE(report.find("<svg"), std::string::npos);
+  EXPECT_EQ(report.find("http"), std::string::npos);
   std::ifstream csv(dir / "channels.csv");
   std::string header;
   std::getline(csv, header);
