@@ -55,9 +55,10 @@ int runScenario(const std::string& scenario, const std::string& outDir,
   status.wallSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   sim.recorder().close();
-  writeSummary(sim, status, outDir + "/summary.json");
+  auto criteria = evaluateCriteria(sim.recorder(), {"right.", "left."});
+  writeSummary(sim, status, criteria, outDir + "/summary.json");
   writeReport(outDir);
-  std::string table = summaryTable(sim, status);
+  std::string table = summaryTable(sim, status, criteria);
   log << table;
   std::cout << table << "outputs in " << outDir
             << "/ (channels.csv, summary.json, report.html, run.log)\n";

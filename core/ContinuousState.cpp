@@ -59,10 +59,4 @@ void ContinuousState::advance(double t1) {
   t_ = t1;
 }
 
-long ContinuousState::internalSteps() const {
-  long n = 0;
-  if (ark_->mem) ERKStepGetNumSteps(ark_->mem, &n);
-  return n;
-}
-
 }  // namespace legsim

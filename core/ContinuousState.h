@@ -22,7 +22,6 @@ class ContinuousState {
   const double* data() const { return y_.data(); }
   // Advances from the current time to t1 (> current). Throws DivergenceError on failure.
   void advance(double t1);
-  long internalSteps() const;
 
  private:
   struct Arkode;

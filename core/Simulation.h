@@ -39,7 +39,6 @@ class Simulation {
   long steps() const { return steps_; }
   const EnergyBalance& energy() const { return energy_; }
   const std::vector<double>& history() const { return history_; }
-  const ContinuousState& continuousState() const { return *continuous_; }
   ChannelRecorder& recorder() { return recorder_; }
   const ChannelRecorder& recorder() const { return recorder_; }
 

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/Math.h"
+
 namespace legsim {
 
 namespace {
@@ -21,8 +23,8 @@ std::vector<double> cfcFilter(const std::vector<double>& x, double sampleRate, d
                                 std::to_string(10.0 * cfc) + " samples per second, got " +
                                 std::to_string(sampleRate));
   if (x.size() < 3) return x;
-  const double T = 1.0 / sampleRate, pi = 3.14159265358979323846;
-  const double wd = 2.0 * pi * cfc * 2.0775, wa = std::tan(wd * T / 2.0);
+  const double T = 1.0 / sampleRate;
+  const double wd = 2.0 * kPi * cfc * 2.0775, wa = std::tan(wd * T / 2.0);
   const double den = 1.0 + std::sqrt(2.0) * wa + wa * wa;
   const double a0 = wa * wa / den, a1 = 2.0 * a0, a2 = a0;
   const double b1 = -2.0 * (wa * wa - 1.0) / den, b2 = (-1.0 + std::sqrt(2.0) * wa - wa * wa) / den;

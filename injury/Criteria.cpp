@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/Math.h"
 #include "injury/CfcFilter.h"
 
 namespace legsim {
@@ -35,12 +36,16 @@ struct Signal {
   bool ok = false;
 };
 
-Signal filtered(const ChannelRecorder& rec, const std::string& name) {
+// Samples per second of the kept histories (0 with fewer than three samples).
+double sampleRate(const ChannelRecorder& rec) {
   const auto& t = rec.historyTimes();
+  return t.size() < 3 ? 0.0 : (static_cast<double>(t.size()) - 1.0) / (t.back() - t.front());
+}
+
+Signal filtered(const ChannelRecorder& rec, const std::string& name) {
   const auto& h = rec.history(rec.find(name));
-  if (h.size() < 3 || t.size() != h.size()) return {};
-  double rate = (static_cast<double>(t.size()) - 1.0) / (t.back() - t.front());
-  if (rate < 10.0 * kCfc) return {};  // too coarse a step for CFC 600 (see criteriaNote)
+  double rate = sampleRate(rec);
+  if (h.size() != rec.historyTimes().size() || rate < 10.0 * kCfc) return {};  // criteriaNote
   return {cfcFilter(h, rate, kCfc), true};
 }
 
@@ -55,9 +60,8 @@ std::pair<double, size_t> peakOf(const std::vector<double>& v, bool smallest = f
 }  // namespace
 
 std::string criteriaNote(const ChannelRecorder& rec) {
-  const auto& t = rec.historyTimes();
-  if (t.size() < 3) return "no load-cell history was kept";
-  double rate = (static_cast<double>(t.size()) - 1.0) / (t.back() - t.front());
+  double rate = sampleRate(rec);
+  if (rate == 0.0) return "no load-cell history was kept";
   if (rate >= 10.0 * kCfc) return "";
   char text[160];
   std::snprintf(text, sizeof text,
@@ -99,7 +103,7 @@ std::vector<Criterion> evaluateCriteria(const ChannelRecorder& rec,
       const char* source;
     };
     const Limit limits[] = {
-        {"knee.bending_angle", "knee.bending_angle_peak", "rad", 15.0 * 3.14159265358979 / 180.0,
+        {"knee.bending_angle", "knee.bending_angle_peak", "rad", 15.0 * kDeg,
          "peak |knee bending angle|; EEVC WG17 legform limit 15 deg"},
         {"knee.shear_displacement", "knee.shear_displacement_peak", "m", 0.006,
          "peak |knee shear displacement|; EEVC WG17 legform limit 6 mm"},

@@ -9,6 +9,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/Math.h"
+#include "input/CsvTable.h"
+
 namespace legsim {
 
 namespace {
@@ -21,17 +24,14 @@ struct Table {
 Table readChannels(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot read");
+  std::stringstream text;
+  text << in.rdbuf();
+  CsvTable csv(text.str(), path);
   Table t;
-  std::string line, cell;
-  std::getline(in, line);
-  std::stringstream header(line);
-  while (std::getline(header, cell, ',')) t.names.push_back(cell);
-  t.columns.assign(t.names.size(), {});
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    for (size_t c = 0; c < t.names.size() && std::getline(row, cell, ','); ++c)
-      t.columns[c].push_back(std::stod(cell));
-  }
+  t.names = csv.columns();
+  t.columns.assign(t.names.size(), std::vector<double>(csv.rows()));
+  for (size_t c = 0; c < t.names.size(); ++c)
+    for (size_t r = 0; r < csv.rows(); ++r) t.columns[c][r] = csv.number(r, t.names[c]);
   return t;
 }
 
@@ -127,7 +127,7 @@ void writeReport(const std::string& dir) {
   for (const char* side : {"right.", "left."}) {
     std::string p = side;
     out << plot(t, p + "knee bending angle (valgus +)", {p + "knee.bending_angle"}, "deg",
-                180.0 / 3.14159265358979);
+                1.0 / kDeg);
     out << plot(t, p + "knee shear displacement (medial +)", {p + "knee.shear_displacement"}, "mm",
                 1e3);
     out << plot(t, p + "knee ligament forces",

@@ -27,7 +27,8 @@ bool endsWith(const std::string& s, const std::string& tail) {
 
 }  // namespace
 
-void writeSummary(const Simulation& sim, const RunStatus& status, const std::string& path) {
+void writeSummary(const Simulation& sim, const RunStatus& status,
+                  const std::vector<Criterion>& criteriaList, const std::string& path) {
   using nlohmann::json;
   const Model& m = sim.model();
   const ChannelRecorder& rec = sim.recorder();
@@ -74,7 +75,7 @@ void writeSummary(const Simulation& sim, const RunStatus& status, const std::str
   j["activation_releases"] = releases;
   j["model_notes"] = sim.model().notes;
   json criteria = json::array();
-  for (const auto& c : evaluateCriteria(sim.recorder(), {"right.", "left."}))
+  for (const auto& c : criteriaList)
     criteria.push_back({{"name", c.name},
                         {"value", c.value},
                         {"unit", c.unit},
@@ -99,7 +100,8 @@ void writeSummary(const Simulation& sim, const RunStatus& status, const std::str
   out << j.dump(2) << "\n";
 }
 
-std::string summaryTable(const Simulation& sim, const RunStatus& status) {
+std::string summaryTable(const Simulation& sim, const RunStatus& status,
+                         const std::vector<Criterion>& criteria) {
   const Model& m = sim.model();
   const ChannelRecorder& rec = sim.recorder();
   std::ostringstream os;
@@ -113,7 +115,7 @@ std::string summaryTable(const Simulation& sim, const RunStatus& status) {
     const std::string& unit = rec.spec(c).unit;
     double shown = p.value;
     std::string u = unit;
-    if (unit == "rad") shown *= 180.0 / 3.14159265358979323846, u = "deg";
+    if (unit == "rad") shown *= 1.0 / kDeg, u = "deg";
     if (unit == "m") shown *= 1e3, u = "mm";
     std::snprintf(line, sizeof line, "  %-44s %10.1f %-4s at %6.1f ms\n", h.label.c_str(), shown,
                   u.c_str(), p.time * 1e3);
@@ -145,7 +147,7 @@ std::string summaryTable(const Simulation& sim, const RunStatus& status) {
                   (element + " failed").c_str(), f.first, f.second * 1e3);
     os << line;
   }
-  for (const auto& c : evaluateCriteria(sim.recorder(), {"right.", "left."})) {
+  for (const auto& c : criteria) {
     if (c.name.find("tibia_index_revised") == std::string::npos &&
         c.name.find("axial_compression") == std::string::npos)
       continue;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/Simulation.h"
+#include "injury/Criteria.h"
 
 namespace legsim {
 
@@ -14,8 +15,11 @@ struct RunStatus {
 };
 
 // Writes summary.json; throws std::runtime_error when the file cannot be written.
-void writeSummary(const Simulation& sim, const RunStatus& status, const std::string& path);
-// The headline measures, ligament failures and energy balance as a short table.
-std::string summaryTable(const Simulation& sim, const RunStatus& status);
+// `criteria` come from evaluateCriteria on the run's recorder, evaluated once for both outputs.
+void writeSummary(const Simulation& sim, const RunStatus& status,
+                  const std::vector<Criterion>& criteria, const std::string& path);
+// The headline measures, ligament failures, main criteria and energy balance as a short table.
+std::string summaryTable(const Simulation& sim, const RunStatus& status,
+                         const std::vector<Criterion>& criteria);
 
 }  // namespace legsim

@@ -11,6 +11,7 @@ class CsvTable {
   // Parses text; `file` names the source in messages. Throws InputError on a ragged row.
   CsvTable(const std::string& text, std::string file);
   size_t rows() const { return rows_.size(); }
+  const std::vector<std::string>& columns() const { return header_; }
   bool hasColumn(const std::string& name) const;
   const std::string& text(size_t row, const std::string& column) const;
   double number(size_t row, const std::string& column) const;

@@ -94,9 +94,12 @@ int bodyIndex(const Model& m, const TomlReader& r, const std::string& key) {
 }
 
 // Shifts the whole model so that the lowest sole point touches the plane y = height.
-// Puts the model on the ground with the soles already carrying its weight and the downward loads
-// (shared equally by the sole points, each a spring of stiffness k), so that a standing case does
-// not start with a drop onto unloaded soles.
+// Puts the model on the ground with the soles sunk by the static deflection under its weight and
+// the downward loads (shared equally by the sole points, each a spring of stiffness k). Only the
+// soles are preloaded: the bushings and contacts above start unloaded, so a standing case still
+// settles over its first ~10 ms (default case: 229 N on the soles after the first step, about
+// 0 N at 3 ms, 680 N at 13 ms, for 354 N of weight and load). A static equilibrium of the whole
+// chain would remove that transient.
 void standOnGround(Model& m, const LowerLimbShapes& shapes, double height, double k,
                    double downwardLoad) {
   if (shapes.soles.empty()) return;
@@ -110,12 +113,12 @@ void standOnGround(Model& m, const LowerLimbShapes& shapes, double height, doubl
   for (auto& b : m.bodies) b.p_WB.y() += height - lowest - sink;
 }
 
-// The downward world-frame force of the scenario's loads, N (read ahead of the loads themselves).
-double downwardLoads(const TomlReader& root) {
+// The downward world-frame force of the model's applied loads, N.
+double downwardLoads(const Model& m) {
   double f = 0.0;
-  for (const auto& l : root.arrayOfTables("loads"))
-    if (l.choice("frame", {"world", "body"}, "world") == "world")
-      f -= std::min(0.0, l.vector("force", dim::force).y());
+  for (const auto& e : m.elements)
+    if (auto* load = dynamic_cast<const AppliedLoad*>(e.get()); load && !load->spec().followsBody)
+      f -= std::min(0.0, load->spec().force.y());
   return f;
 }
 
@@ -191,6 +194,23 @@ LowerLimbOptions readModel(const TomlReader& r, const TomlReader& posture) {
   return o;
 }
 
+// [[loads]]: constant forces on bodies. Read before the surfaces, so that standing on the ground
+// can start with the soles carrying them.
+void readLoads(const TomlReader& root, Model& m) {
+  for (const auto& l : root.arrayOfTables("loads")) {
+    AppliedLoadSpec s;
+    s.body = bodyIndex(m, l, "body");
+    s.name = l.string("name", "load:" + m.bodies[s.body].name);
+    for (const auto& e : m.elements)
+      if (e->name() == s.name)
+        l.fail("name", "\"" + s.name + "\" names another load or element too; give each a name");
+    s.p_B = l.vector("point", dim::length, Vec3::Zero());
+    s.force = l.vector("force", dim::force);
+    s.followsBody = l.choice("frame", {"world", "body"}, "world") == "body";
+    m.elements.push_back(std::make_unique<AppliedLoad>(s));
+  }
+}
+
 void readFixtures(const TomlReader& root, Model& m) {
   for (const auto& f : root.arrayOfTables("fixtures")) {
     FixtureSpec s;
@@ -220,18 +240,6 @@ void readFixtures(const TomlReader& root, Model& m) {
     }
     m.fixtures.push_back(s);
   }
-  for (const auto& l : root.arrayOfTables("loads")) {
-    AppliedLoadSpec s;
-    s.body = bodyIndex(m, l, "body");
-    s.name = l.string("name", "load:" + m.bodies[s.body].name);
-    for (const auto& e : m.elements)
-      if (e->name() == s.name)
-        l.fail("name", "\"" + s.name + "\" names another load or element too; give each a name");
-    s.p_B = l.vector("point", dim::length, Vec3::Zero());
-    s.force = l.vector("force", dim::force);
-    s.followsBody = l.choice("frame", {"world", "body"}, "world") == "body";
-    m.elements.push_back(std::make_unique<AppliedLoad>(s));
-  }
 }
 
 void readSurfaces(const TomlReader& root, Model& m, LowerLimbShapes& shapes) {
@@ -253,7 +261,7 @@ void readSurfaces(const TomlReader& root, Model& m, LowerLimbShapes& shapes) {
     double height = g->quantity("height", dim::length, 0.0);
     if (g->boolean("stand_on", true))
       standOnGround(m, shapes, height, g->quantity("stiffness", dim::stiffness, 2e5),
-                    downwardLoads(root));
+                    downwardLoads(m));
     addSurface(*g, "ground", Vec3::UnitY(), height);
   }
   for (const auto& p : root.arrayOfTables("plates")) {
@@ -440,6 +448,7 @@ std::unique_ptr<Model> loadScenario(const std::string& text, const std::string& 
   TomlReader modelTable = r.has("model") ? r.table("model") : TomlReader(empty, file, "model");
   LowerLimbOptions o = readModel(modelTable, posture);
   LowerLimbShapes shapes = buildLowerLimb(o, *m);
+  readLoads(r, *m);
   readSurfaces(r, *m, shapes);
   readFixtures(r, *m);
   readImpactors(r, *m, shapes);

@@ -116,8 +116,8 @@ std::vector<std::string> musclesOf(const std::string& set) {
 // With an inextensible tendon the force-velocity curve acts on the bodies as a damper of
 // c = A F_l F_max (dF_v/dV_n = 5 at isometric) / V_max, integrated explicitly by the rigid step:
 // stable while h < 2 m / c for the lightest body on the path. Noted when the step is too long.
-void checkForceVelocityStability(const HillMuscleParams& p, const Model& model,
-                                 std::vector<std::string>& notes) {
+void checkStepStability(const HillMuscleParams& p, const Model& model,
+                        std::vector<std::string>& notes) {
   double lightest = 1e9;
   for (const auto& q : p.path.points())
     if (q.body >= 0) lightest = std::min(lightest, model.bodies[q.body].inertia.mass);
@@ -169,7 +169,7 @@ StretchReflex reflexOf(const std::string& muscle, const MuscleSetOptions& o) {
 ExcitationProfile brakingProfile(const std::string& muscle, const MuscleSetOptions& o,
                                  std::vector<std::string>& notes, const std::string& prefix) {
   const std::string file = "data/muscles/li2021_braking_activation.csv";
-  CsvTable t(embeddedFile(file), file);
+  static const CsvTable t(embeddedFile(file), file);
   for (size_t r = 0; r < t.rows(); ++r) {
     if (t.text(r, "muscle") != muscle) continue;
     double start = t.number(r, "start_percent_mvc") / 100.0;
@@ -270,7 +270,7 @@ void addMuscleSet(const MuscleSetOptions& o, const LowerLimbShapes& shapes, Mode
     Model::ReleaseRule release{
         leg.prefix + "femur.upper.axial_force", o.releaseThreshold, 0.95, {}};
     for (auto& p : legMuscles) {
-      checkForceVelocityStability(p, model, model.notes);
+      checkStepStability(p, model, model.notes);
       release.elements.push_back(static_cast<int>(model.elements.size()));
       model.elements.push_back(std::make_unique<HillMuscle>(std::move(p)));
     }

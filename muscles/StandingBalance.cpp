@@ -42,18 +42,15 @@ double lengthTurned(RigidSystem& sys, const JointAxis& j, double angle, const Fi
   return l;
 }
 
-}  // namespace
-
-std::vector<std::vector<double>> momentArms(const Model& model, const LegFrames& leg,
-                                            const std::vector<HillMuscleParams>& muscles) {
-  auto sys = makeInitialSystem(model);
-  auto axes = jointAxes(*sys, leg);
+std::vector<std::vector<double>> momentArmsIn(RigidSystem& sys, const LegFrames& leg,
+                                              const std::vector<HillMuscleParams>& muscles) {
+  auto axes = jointAxes(sys, leg);
   const double d = 1e-4;
   std::vector<std::vector<double>> r(axes.size(), std::vector<double>(muscles.size()));
   for (size_t k = 0; k < axes.size(); ++k)
     for (size_t j = 0; j < muscles.size(); ++j)
-      r[k][j] = -(lengthTurned(*sys, axes[k], d, muscles[j].path) -
-                  lengthTurned(*sys, axes[k], -d, muscles[j].path)) /
+      r[k][j] = -(lengthTurned(sys, axes[k], d, muscles[j].path) -
+                  lengthTurned(sys, axes[k], -d, muscles[j].path)) /
                 (2 * d);
   return r;
 }
@@ -62,9 +59,7 @@ std::vector<std::vector<double>> momentArms(const Model& model, const LegFrames&
 // loads on everything above the joint (the foot stands on the ground), about the axis. The pelvis
 // passes its weight and loads to the femur through the hip centre; its moments are left to what
 // holds it (a no_rotation fixture, or the upper body), so the hip axes get none.
-std::vector<double> standingJointLoads(const Model& model, const LegFrames& leg) {
-  auto initial = makeInitialSystem(model);
-  const RigidSystem& sys = *initial;
+std::vector<double> jointLoadsIn(const Model& model, const RigidSystem& sys, const LegFrames& leg) {
   auto axes = jointAxes(sys, leg);
   std::vector<int> thigh{leg.femur[0], leg.femur[1], leg.femur[2], leg.patella};
   std::vector<int> shank{leg.tibia[0], leg.tibia[1], leg.tibia[2]};
@@ -110,10 +105,23 @@ std::vector<double> standingJointLoads(const Model& model, const LegFrames& leg)
   return {m.data(), m.data() + m.size()};
 }
 
+}  // namespace
+
+std::vector<std::vector<double>> momentArms(const Model& model, const LegFrames& leg,
+                                            const std::vector<HillMuscleParams>& muscles) {
+  auto sys = makeInitialSystem(model);
+  return momentArmsIn(*sys, leg, muscles);
+}
+
+std::vector<double> standingJointLoads(const Model& model, const LegFrames& leg) {
+  auto sys = makeInitialSystem(model);
+  return jointLoadsIn(model, *sys, leg);
+}
+
 BalanceResult balanceStanding(const Model& model, const LegFrames& leg,
                               const std::vector<HillMuscleParams>& muscles) {
   auto sys = makeInitialSystem(model);
-  auto r = momentArms(model, leg, muscles);
+  auto r = momentArmsIn(*sys, leg, muscles);
   const int n = static_cast<int>(muscles.size()), m = static_cast<int>(r.size());
   // Path tension per unit activation (isometric) and the passive part, at the initial lengths.
   Eigen::VectorXd active(n), passive(n), a0(n);
@@ -135,7 +143,7 @@ BalanceResult balanceStanding(const Model& model, const LegFrames& leg,
   for (int k = 0; k < m; ++k)
     for (int j = 0; j < n; ++j) R(k, j) = r[k][j];
   Eigen::MatrixXd A = R * active.asDiagonal();
-  std::vector<double> loads = standingJointLoads(model, leg);
+  std::vector<double> loads = jointLoadsIn(model, *sys, leg);
   Eigen::VectorXd b = Eigen::Map<Eigen::VectorXd>(loads.data(), m) - R * passive;
   const double lo = muscles.front().shape.minActivation, hi = 1.0;
   // Active set: muscles held at a bound (X); the free ones (F) solve the equality-constrained

@@ -2,7 +2,6 @@
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
-#include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/halfspace.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
@@ -41,18 +40,6 @@ CollisionShape makeBox(std::string name, int body, const Vec3& c, const Mat3& R,
                    R,
                    0.5 * size.norm(),
                    std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z())};
-  return s;
-}
-
-CollisionShape makeCylinder(std::string name, int body, const Vec3& c, const Mat3& R, double r,
-                            double len) {
-  CollisionShape s{std::move(name),
-                   body,
-                   CollisionShape::Kind::Cylinder,
-                   c,
-                   R,
-                   std::hypot(r, 0.5 * len),
-                   std::make_shared<fcl::Cylinderd>(r, len)};
   return s;
 }
 

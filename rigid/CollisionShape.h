@@ -1,6 +1,7 @@
 #pragma once
 // A collision shape fixed on a body (or the world), with its pose in the body frame. Geometry is
-// FCL's; capsules and cylinders have their axis along the shape frame's z (FCL convention).
+// FCL's; capsules have their axis along the shape frame's z (FCL convention). Spheres, capsules and
+// boxes are collided in closed form (ADR 0005), half-spaces by FCL.
 #include <fcl/geometry/collision_geometry.h>
 
 #include <memory>
@@ -11,7 +12,7 @@
 namespace legsim {
 
 struct CollisionShape {
-  enum class Kind { Sphere, Capsule, Box, Cylinder, HalfSpace };
+  enum class Kind { Sphere, Capsule, Box, HalfSpace };
   std::string name;
   int body = kGround;
   Kind kind = Kind::Sphere;
@@ -26,8 +27,6 @@ CollisionShape makeSphere(std::string name, int body, const Vec3& centre, double
 CollisionShape makeCapsule(std::string name, int body, const Vec3& a, const Vec3& b, double radius);
 CollisionShape makeBox(std::string name, int body, const Vec3& centre, const Mat3& R_BS,
                        const Vec3& size);
-CollisionShape makeCylinder(std::string name, int body, const Vec3& centre, const Mat3& R_BS,
-                            double radius, double length);
 // The solid half-space {x : n . x <= offset} in the body frame.
 CollisionShape makeHalfSpace(std::string name, int body, const Vec3& normal, double offset);
 

@@ -25,6 +25,12 @@ const Vec3 kKneeInFemur(-0.00555, -0.37418, -0.00117);  // femur_femur_distal_r 
 const Vec3 kAnkleInTibia(-0.01008 + 0.006, -0.40331,
                          0.0);                   // ankle_r in tibia_r, moved to tibia_proximal
 const Vec3 kPatellaInKnee(0.053, 0.005, 0.004);  // pf_r default pf_tx, pf_ty, pf_tz
+// Rajagopal 2016 (rajagopal2016_joints.csv): the walker knee's femur point, and the patella origin
+// from it at 0 deg (patellofemoral_r translations). The muscle points on the patella were mapped
+// from that frame with the femur scale |kKneeInFemur| / |kRajagopalKnee|
+// (tools/make_muscle_sets.py).
+const Vec3 kRajagopalKnee(-0.0081, -0.408, -0.0027);
+const Vec3 kRajagopalPatellaAtExtension(0.0524, -0.0108, 0.00275);
 
 // Patellar tracking against knee flexion (0..120 deg in 10 deg knots): translation in the femur's
 // axes and rotation about z, from the Rajagopal 2016 patellofemoral coupling (parameters.md §1.3).
@@ -204,7 +210,8 @@ class LegBuilder {
     // The tracking turns the patella about Rajagopal's patella origin (its pf joint translations at
     // 0 deg, in our frames scaled like the femur: tools/make_muscle_sets.py), not about Lenhart's
     // frame origin that our patella body uses: move the body's origin accordingly.
-    const Vec3 origin = Vec3(0.0524, -0.0108, 0.00275) * 0.917012;
+    const Vec3 origin =
+        kRajagopalPatellaAtExtension * (kKneeInFemur.norm() / kRajagopalKnee.norm());
     Mat3 Rz = Eigen::AngleAxisd(rot, Vec3::UnitZ()).toRotationMatrix();
     Vec3 unscaled = origin + shift + Rz * (kPatellaInKnee - origin);
     patellaInKnee_ = mirror(unscaled * sKnee_, s_.z);
@@ -294,9 +301,10 @@ class LegBuilder {
         makeBox(s_.prefix + "tibial_plateau", tibia_[0], Vec3(0, plateau - 0.01 * s, 0),
                 Mat3::Identity(), Vec3(0.06, 0.02, 0.09) * s);
     // The intercondylar eminence (tibial spines, about 8 mm above the plateau between the
-    // condyles) is the bony stop against medial-lateral shear: a 5 mm capsule along the AP axis,
-    // 1 mm clear of both condyles at the reference pose, so shear makes a condyle ride up its
-    // flank.
+    // condyles; representative sizes, not measured on the Lenhart geometry) is the bony stop
+    // against medial-lateral shear: a 5 mm capsule along the AP axis, 1 mm clear of both condyles
+    // at the reference pose, so shear makes a condyle ride up its flank
+    // (tests/unit/test_model_build.cpp).
     double re = 0.005 * s;
     Vec3 spines(0, plateau + 0.003 * s, 0);
     CollisionShape eminence =
@@ -392,10 +400,10 @@ class LegBuilder {
         makeCapsule(s_.prefix + "calf", tibia_[1], alongT(0.22), alongT(0.78), r(0.37)));
     shapes_.flesh.push_back(
         makeCapsule(s_.prefix + "ankle", tibia_[2], alongT(0.82), alongT(0.97), r(0.23)));
-    // Soles: the heel (two points 40 mm apart: a heel is 60-70 mm wide, and one heel point let the
-    // standing foot roll on the line to a metatarsal head) and the first and fifth metatarsal
-    // heads, 20 mm spheres whose lowest points lie at the ankle height of 0.039 x stature below
-    // the ankle centre (Winter 2009, Fig. 4.1).
+    // Soles: the heel (two points 40 mm apart, representative of a 60-70 mm wide heel; one heel
+    // point let the standing foot roll on the line to a metatarsal head) and the first and fifth
+    // metatarsal heads, 20 mm spheres whose lowest points lie at the ankle height of
+    // 0.039 x stature below the ankle centre (Winter 2009, Fig. 4.1).
     double rs = 0.02, y = -(0.039 * o_.stature - rs);
     Vec3 heel = mirror(kHeel * sFoot_, s_.z);
     shapes_.soles.push_back(makeSphere(s_.prefix + "heel_medial", foot_body_,

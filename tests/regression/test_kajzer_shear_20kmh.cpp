@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "input/CsvTable.h"
 #include "support/ScenarioRun.h"
 
 using legsim::Simulation;
@@ -68,14 +69,14 @@ TEST(Regression, KajzerShear20kmhChannels) {
   }
   std::ifstream in(kReference);
   ASSERT_TRUE(in) << kReference;
-  std::string line;
+  std::stringstream text;
+  text << in.rdbuf();
+  legsim::CsvTable table(text.str(), kReference);
   std::vector<std::vector<double>> ref;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line[0] == 't') continue;
-    std::stringstream ss(line);
-    std::vector<double> r;
-    for (std::string cell; std::getline(ss, cell, ',');) r.push_back(std::stod(cell));
-    ref.push_back(r);
+  for (size_t r = 0; r < table.rows(); ++r) {
+    std::vector<double> row{table.number(r, "time")};
+    for (const auto& c : kChannels) row.push_back(table.number(r, c.channel));
+    ref.push_back(row);
   }
   ASSERT_EQ(ref.size(), rows.size());
   for (size_t i = 0; i < rows.size(); ++i) {

@@ -2,16 +2,12 @@
 #include <gtest/gtest.h>
 
 #include "rigid/CollisionShape.h"
+#include "support/Bodies.h"
 
 using namespace legsim;
 
 namespace {
-BodyInertia unit() {
-  BodyInertia b;
-  b.mass = 1.0;
-  b.I_Com = Mat3::Identity() * 1e-3;
-  return b;
-}
+BodyInertia unit() { return legsim::testing::unitBody(); }
 }  // namespace
 
 TEST(Collision, SphereSinkingIntoBoxGivesDepthAndNormalFromAToB) {

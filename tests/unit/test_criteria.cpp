@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "core/Math.h"
 #include "core/Simulation.h"
 #include "injury/Criteria.h"
 #include "input/Scenario.h"
@@ -35,8 +36,7 @@ TEST(Criteria, PeakOfAFilteredSyntheticLoad) {
   rec.add({{"right.tibia.upper.bending_moment", "N*m"}, {"right.tibia.upper.axial_force", "N"}});
   rec.keepHistory(criteriaChannels({"right."}));
   for (int i = 0; i <= 300; ++i) {
-    double t = i * 1e-4,
-           s = (t >= 0.01 && t <= 0.02) ? std::sin(3.14159265358979 * (t - 0.01) / 0.01) : 0.0;
+    double t = i * 1e-4, s = (t >= 0.01 && t <= 0.02) ? std::sin(kPi * (t - 0.01) / 0.01) : 0.0;
     rec.values()[0] = 240.0 * s;
     rec.values()[1] = -12000.0 * s;
     rec.updatePeaks(t);

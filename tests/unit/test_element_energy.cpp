@@ -166,6 +166,14 @@ void expectBalanced(const EnergyTrace& tr) {
   EXPECT_GE(tr.minDissipationPower, 0.0);
 }
 
+// A closed cycle of a dissipative element: balanced, back to nothing stored, all work lost.
+void expectDissipativeCycle(const EnergyTrace& tr) {
+  expectBalanced(tr);
+  EXPECT_GT(tr.dissipated, 0.05 * tr.scale);
+  EXPECT_NEAR(tr.stored, 0.0, 1e-12);
+  EXPECT_NEAR(tr.work, tr.dissipated, kTolerance * tr.scale);
+}
+
 // --- Ligament ---
 
 // One body ("tibia") moving along y above a ground point; fibre i runs from the ground origin to
@@ -422,10 +430,7 @@ TEST(ElementEnergy, CapsuleCoupledRotationWithMovingParent) {
               Vec3::Zero(), w_P + R_WJp * cardanZXYRateMatrix(q) * qdot);
   };
   EnergyTrace tr = runPrescribed(sys, cap, move, 0.16);
-  expectBalanced(tr);
-  EXPECT_GT(tr.dissipated, 0.05 * tr.scale);
-  EXPECT_NEAR(tr.stored, 0.0, 1e-12);
-  EXPECT_NEAR(tr.work, tr.dissipated, kTolerance * tr.scale);
+  expectDissipativeCycle(tr);
 }
 
 // --- Articular bushing ---
@@ -530,10 +535,7 @@ TEST(ElementEnergy, ContactPowerLawDampedCycle) {
     SCOPED_TRACE("damping depth " + std::to_string(dampingDepth));
     EnergyTrace tr =
         sphereIntoGround(powerLaw(3000.0, dampingDepth), {-0.002, 0.010, 0.004, 0.009, -0.002});
-    expectBalanced(tr);
-    EXPECT_GT(tr.dissipated, 0.05 * tr.scale);
-    EXPECT_NEAR(tr.stored, 0.0, 1e-12);
-    EXPECT_NEAR(tr.work, tr.dissipated, kTolerance * tr.scale);
+    expectDissipativeCycle(tr);
   }
 }
 
@@ -585,10 +587,7 @@ TEST(ElementEnergy, ContactSphereIntoMovingTiltingBox) {
               Vec3(0, -d.rate, 0), 15.0 * spin);
   };
   EnergyTrace tr = runPrescribed(sys, pad, move, 0.04);
-  expectBalanced(tr);
-  EXPECT_GT(tr.dissipated, 0.05 * tr.scale);
-  EXPECT_NEAR(tr.stored, 0.0, 1e-12);
-  EXPECT_NEAR(tr.work, tr.dissipated, kTolerance * tr.scale);
+  expectDissipativeCycle(tr);
 }
 
 // An impactor face on one body pressed 8 mm into a leg capsule on another and pulled back, the

@@ -7,18 +7,14 @@
 #include "core/Simulation.h"
 #include "muscles/HillMuscle.h"
 #include "rigid/PaddedContact.h"
+#include "support/Bodies.h"
 
 using namespace legsim;
 
 namespace {
 const HillShape kShape = HillShape::standard();
 
-BodyInertia block() {
-  BodyInertia b;
-  b.mass = 1.0;
-  b.I_Com = Mat3::Identity() * 1e-3;
-  return b;
-}
+BodyInertia block() { return legsim::testing::unitBody(); }
 }  // namespace
 
 TEST(HillMuscle, ForceLengthIsTheGaussianOfMo2018) {

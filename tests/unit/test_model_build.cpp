@@ -6,6 +6,7 @@
 #include "core/Simulation.h"
 #include "input/Embedded.h"
 #include "input/Scenario.h"
+#include "rigid/Fixtures.h"
 
 using namespace legsim;
 
@@ -77,4 +78,59 @@ TEST(ModelBuild, PrescribedImpactorKeepsTheEnergyBalance) {
   ASSERT_GE(x, 0);
   EXPECT_GT(sim.energy().inputWork, 50.0);  // it pushed the leg
   EXPECT_LT(std::abs(sim.energy().error()), 0.02 * sim.energyScale());
+}
+
+// The tibial eminence stops medial-lateral shear: shifted 4 mm medially, the tibia meets the medial
+// condyle's flank and is pushed back laterally; at rest the eminence is clear.
+TEST(ModelBuild, TibialEminenceResistsMedialShear) {
+  auto m = loadScenarioFile("pedestrian_below_knee_passive");
+  const ForceElement* condyle = nullptr;
+  for (const auto& e : m->elements)
+    if (e->name() == "right.knee.medial_condyle") condyle = e.get();
+  ASSERT_NE(condyle, nullptr);
+  auto sys = makeInitialSystem(*m);
+  int tibia = m->findBody("right.tibia_prox");
+  auto lateralPush = [&](double shift) {
+    sys->setPose(tibia, m->bodies[tibia].p_WB + Vec3(0, 0.001, -shift), m->bodies[tibia].R_WB);
+    dBodySetForce(sys->odeBody(tibia), 0, 0, 0);
+    std::vector<double> h(condyle->historySize(), 0.0);
+    condyle->apply(*sys, h.data(), StepContext{0.0, 1e-4, nullptr});
+    return dBodyGetForce(sys->odeBody(tibia))[2];  // world +z is lateral for the right leg
+  };
+  // Lifted 1 mm off the plateau: only the eminence can touch.
+  EXPECT_DOUBLE_EQ(lateralPush(0.0), 0.0);
+  EXPECT_GT(lateralPush(0.004), 100.0);
+}
+
+// A no_rotation fixture: a body pushed off its centre translates as F/m predicts but does not
+// turn; the fixture's reaction torque is the force's moment about the centre of mass.
+TEST(ModelBuild, NoRotationFixtureHoldsOrientationOnly) {
+  Model model;
+  model.gravity = Vec3::Zero();
+  model.timeStep = 1e-4;
+  model.endTime = 0.01;
+  BodySpec b;
+  b.name = "pelvis";
+  b.inertia.mass = 10.0;
+  b.inertia.I_Com = Mat3::Identity() * 0.1;
+  model.bodies.push_back(b);
+  FixtureSpec level;
+  level.name = "level";
+  level.kind = FixtureSpec::Kind::NoRotation;
+  level.body = 0;
+  model.fixtures.push_back(level);
+  AppliedLoadSpec push;
+  push.name = "push";
+  push.body = 0;
+  push.p_B = Vec3(0, 0.1, 0);
+  push.force = Vec3(20, 0, 0);
+  model.elements.push_back(std::make_unique<AppliedLoad>(push));
+  Simulation sim(model);
+  sim.run();
+  const double t = sim.time();
+  EXPECT_NEAR(sim.system().p_WB(0).x(), 0.5 * 2.0 * t * t, 1e-4);  // a = 20 N / 10 kg
+  EXPECT_LT((sim.system().R_WB(0) - Mat3::Identity()).norm(), 1e-6);
+  int torque = sim.recorder().find("level.reaction_torque");
+  ASSERT_GE(torque, 0);
+  EXPECT_NEAR(sim.recorder().currentValues()[torque], 20.0 * 0.1, 1e-6);
 }

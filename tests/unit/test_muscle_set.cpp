@@ -34,6 +34,12 @@ std::vector<const HillMuscle*> muscles(const Model& m) {
   return out;
 }
 
+int stabilityNotes(const Model& m) {
+  int n = 0;
+  for (const auto& note : m.notes) n += note.find("stability limit") != std::string::npos;
+  return n;
+}
+
 std::string errorOf(const std::string& text, const std::vector<std::string>& sets = {}) {
   try {
     loadScenario(text, "muscles.toml", sets);
@@ -96,12 +102,10 @@ TEST(MuscleSet, ErrorsNameTheProblem) {
 TEST(MuscleSet, NotesWhenTheStepIsTooLongForTheForceVelocityDamping) {
   // Vasti at full activation on the 88 g patella: stable below about 57 us (explicit damping).
   auto coarse = loadScenario(scenario("soni2006_set_a", "S2"), "muscles.toml");
-  int notes = 0;
-  for (const auto& n : coarse->notes) notes += n.find("stability limit") != std::string::npos;
-  EXPECT_GE(notes, 3);
+  EXPECT_GE(stabilityNotes(*coarse), 3);
   auto fine = loadScenario(scenario("soni2006_set_a", "S2"), "muscles.toml",
                            {"simulation.time_step=\"0.025 ms\""});
-  for (const auto& n : fine->notes) EXPECT_EQ(n.find("stability limit"), std::string::npos) << n;
+  EXPECT_EQ(stabilityNotes(*fine), 0);
 }
 
 TEST(MuscleSet, StandingActivationsAreBalancedAndBounded) {
@@ -157,13 +161,10 @@ TEST(MuscleSet, CompliantTendonsLetSetBRunAtTheRigidStep) {
   // With inextensible tendons set B's short fibres make the vasti on the patella an explicit
   // damper far beyond the 0.1 ms step's limit; elastic tendons take that stiffness off the bodies.
   auto rigid = loadScenario(scenario("mo2018_set_b", "S2"), "muscles.toml");
-  int rigidNotes = 0;
-  for (const auto& n : rigid->notes) rigidNotes += n.find("stability limit") != std::string::npos;
-  EXPECT_GE(rigidNotes, 5);
+  EXPECT_GE(stabilityNotes(*rigid), 5);
   auto compliant = loadScenario(scenario("mo2018_set_b", "S2"), "muscles.toml",
                                 {"muscles.tendon=\"compliant\""});
-  for (const auto& n : compliant->notes)
-    EXPECT_EQ(n.find("stability limit"), std::string::npos) << n;
+  EXPECT_EQ(stabilityNotes(*compliant), 0);
   for (const HillMuscle* h : muscles(*compliant)) EXPECT_TRUE(h->params().compliantTendon);
 }
 
