@@ -1,5 +1,6 @@
 #include "core/RigidSystem.h"
 
+#include <Eigen/Cholesky>
 #include <cmath>
 
 #include "core/Error.h"
@@ -118,6 +119,15 @@ Vec3 RigidSystem::comVelocity(int b) const {
 
 Vec3 RigidSystem::angularVelocity(int b) const {
   return b == kGround ? Vec3::Zero() : toVec(dBodyGetAngularVel(bodies_[b].id));
+}
+
+double RigidSystem::pointMobility(int b, const Vec3& p_WQ, const Vec3& d_W) const {
+  if (b == kGround || bodies_[b].captured || dBodyIsKinematic(bodies_[b].id)) return 0.0;
+  const BodyInertia& in = bodies_[b].inertia;
+  Mat3 R = R_WB(b);
+  Vec3 rd = (p_WQ - comPosition(b)).cross(d_W);
+  Vec3 rd_B = R.transpose() * rd;
+  return 1.0 / in.mass + rd_B.dot(in.I_Com.ldlt().solve(rd_B));
 }
 
 Vec3 RigidSystem::pointVelocity(int b, const Vec3& p_BQ) const {

@@ -63,6 +63,11 @@ class RigidSystem {
   Vec3 comPosition(int b) const;                      // p_WCom
   Vec3 comVelocity(int b) const;
   Vec3 angularVelocity(int b) const;  // w_WB, expressed in W
+  // Mobility of the body's material point at p_WQ along the unit direction d_W: the velocity change
+  // along d per unit impulse along d, 1/m + (r x d) . I_W^-1 (r x d) (the inverse of the point's
+  // effective mass). Zero for the ground and for kinematic or captured bodies, which forces do not
+  // move in ODE.
+  double pointMobility(int b, const Vec3& p_WQ, const Vec3& d_W) const;
 
   // State setters used while placing the model and by prescribed motions.
   void setPose(int b, const Vec3& p_WB, const Mat3& R_WB);

@@ -1,5 +1,6 @@
 #include "injury/KneeMeasures.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace legsim {
@@ -12,8 +13,12 @@ KneeKinematics measureKnee(const RigidSystem& sys, const KneeFrames& k) {
   KneeKinematics m;
   m.shearML = -k.lateralSign * d_K.z();  // + medial
   m.shearAP = d_K.x();
-  m.bending = std::atan2(k.lateralSign * down_K.z(), -down_K.y());  // + valgus
-  m.flexion = std::atan2(-down_K.x(), -down_K.y());                 // + ankle posterior
+  // Grood & Suntay 1983 (J Biomech Eng 105:136) abduction-adduction: the angle between the tibia's
+  // long axis and the femur's flexion axis, less 90 deg. Unlike a projection on the femur's coronal
+  // plane it stays defined at any flexion (the seated knee passes 90 deg in a frontal crash).
+  double lateral = k.lateralSign * down_K.z() / down_K.norm();  // a unit vector's component
+  m.bending = std::asin(std::clamp(lateral, -1.0, 1.0));        // (clamped for rounding); + valgus
+  m.flexion = std::atan2(-down_K.x(), -down_K.y());             // + ankle posterior
   return m;
 }
 

@@ -4,8 +4,9 @@
 //   in the femur's axes, minus its initial value. Reported medial-lateral (positive when the tibia
 //   moves medially relative to the femur, as under a lateral impact) and anterior-posterior (+
 //   anterior).
-// - bending angle: angle of the tibia's long axis against the femur's in the femur's coronal plane,
-//   minus its initial value; positive in valgus (the distal tibia deviating laterally).
+// - bending angle: the Grood-Suntay abduction-adduction angle (the tibia's long axis against the
+//   femur's flexion axis, less 90 deg), minus its initial value; positive in valgus (the distal
+//   tibia deviating laterally). For a straight knee it is the angle in the femur's coronal plane.
 // The knee centre is the origin of the femur_distal / tibia_proximal frames of the Lenhart knee.
 #include "core/Probe.h"
 

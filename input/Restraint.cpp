@@ -16,15 +16,18 @@ namespace {
 // Seat foam with the occupant's flesh over it, per contact (buttocks, each thigh, back):
 // representative [U], no published force-deflection of a seat cushion under a body form was found.
 // About 35 mm of sink under the 400 N or so that the buttocks carry, 10 mm under a thigh's 60 N,
-// stiffening as the foam compacts; unloading at 100 N/mm (steeper than every loading slope) keeps
-// most of the loading work as foam hysteresis; 1500 N*s/m (about 80 % of critical for the 46 kg
-// of pelvis and upper body on 20 N/mm) ramped in over 5 mm.
+// stiffening as the foam compacts; from 50 mm on the foam densifies and bottoms on the seat pan
+// (10 kN at 80 mm: about 100 mm of cushion foam, whose flexible polyurethane densifies at about
+// 60-80 % strain [U]), so a belted pelvis under 10-20 kN cannot sink through the seat. Unloading at
+// 1000 N/mm (steeper than every loading slope) keeps most of the loading work as foam hysteresis;
+// 1500 N*s/m (about 80 % of critical for the 46 kg of pelvis and upper body on 20 N/mm) ramped in
+// over 5 mm.
 ContactLaw seatFoam() {
   ContactLaw law;
   law.kind = ContactLaw::Kind::Table;
-  law.deflection = {0.0, 0.010, 0.020, 0.030, 0.040, 0.050};
-  law.force = {0.0, 60.0, 150.0, 280.0, 480.0, 900.0};
-  law.unloadStiffness = 1e5;
+  law.deflection = {0.0, 0.010, 0.020, 0.030, 0.040, 0.050, 0.060, 0.070, 0.080};
+  law.force = {0.0, 60.0, 150.0, 280.0, 480.0, 900.0, 1500.0, 3000.0, 10000.0};
+  law.unloadStiffness = 1e6;
   law.damping = 1500.0;
   law.dampingDepth = 5e-3;
   return law;

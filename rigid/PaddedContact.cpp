@@ -12,7 +12,7 @@ PaddedContact::PaddedContact(std::string name, CollisionShape a, std::vector<Col
       law_(std::move(law)),
       friction_(friction) {}
 
-EnergyReport PaddedContact::apply(RigidSystem& sys, double* h, const StepContext&) const {
+EnergyReport PaddedContact::apply(RigidSystem& sys, double* h, const StepContext& ctx) const {
   EnergyReport total;
   double sumForce = 0.0, maxDepth = 0.0;
   Vec3 resultant = Vec3::Zero();
@@ -34,11 +34,20 @@ EnergyReport PaddedContact::apply(RigidSystem& sys, double* h, const StepContext
     ContactResponse r = evaluateContact(law_, depth, rate, hp[0]);
     if (r.force > 0.0) {
       Vec3 f = r.force * c.n_W;  // pushes b away from a
-      if (friction_.coefficient > 0.0) {
+      if (friction_.coefficient > 0.0 && slip.norm() > 0.0) {
+        // Regularised Coulomb friction: c_f |v_t| with c_f = mu F_n / max(|v_t|, v_s), but never
+        // more than the force |v_t| / (h M) that stops the slip within the step (M: the two
+        // points' mobility along the slip), as a backward-Euler step of the contact does. Taken
+        // explicitly the friction reverses the slip within a step once c_f h M > 1 (a seat under
+        // kN of belt load) and its booked dissipation runs ahead of the work it does.
         const double muN = friction_.coefficient * r.force;
-        f -= muN / std::max(slip.norm(), friction_.slipSpeed) * slip;
-        total.dissipationPower +=
-            muN * slip.squaredNorm() / std::max(slip.norm(), friction_.slipSpeed);
+        const double speed = slip.norm();
+        const Vec3 t = slip / speed;
+        const double M = sys.pointMobility(a_.body, c.p_W, t) + sys.pointMobility(b.body, c.p_W, t);
+        double cStep = muN / std::max(speed, friction_.slipSpeed);
+        if (M > 0.0) cStep = std::min(cStep, 1.0 / (ctx.h * M));
+        f -= cStep * slip;
+        total.dissipationPower += cStep * slip.squaredNorm();
       }
       sys.addForceAtPoint(b.body, f, c.p_W);
       sys.addForceAtPoint(a_.body, -f, c.p_W);
