@@ -282,12 +282,14 @@ void HillMuscle::listChannels(std::vector<ChannelSpec>& out) const {
   out.push_back({name() + ".force", "N"});
   out.push_back({name() + ".fibre_length", "1"});
   out.push_back({name() + ".activation", "1"});
+  out.push_back({name() + ".length", "m"});  // musculotendon path length
 }
 
 void HillMuscle::sampleChannels(const double* h, double* out) const {
   out[0] = h[2];
   out[1] = h[3];
   out[2] = h[4];
+  out[3] = h[6];
 }
 
 void HillMuscle::release(double* h, double t) const {

@@ -237,6 +237,8 @@ TEST(HillMuscle, CompliantTendonStartsInEquilibriumAndHoldsIt) {
   sim.run();
   int ch = sim.recorder().find("soleus.force");
   EXPECT_NEAR(sim.recorder().currentValues()[ch], tendon, 1e-3 * tendon);
+  // The musculotendon length channel is the path length the rig holds.
+  EXPECT_NEAR(sim.recorder().currentValues()[sim.recorder().find("soleus.length")], 0.30, 1e-9);
 }
 
 TEST(HillMuscle, CompliantMuscleBalancesEnergyWhileStretched) {
