@@ -36,16 +36,18 @@ EnergyReport PaddedContact::apply(RigidSystem& sys, double* h, const StepContext
       Vec3 f = r.force * c.n_W;  // pushes b away from a
       if (friction_.coefficient > 0.0 && slip.norm() > 0.0) {
         // Regularised Coulomb friction: c_f |v_t| with c_f = mu F_n / max(|v_t|, v_s), but never
-        // more than the force |v_t| / (h M) that stops the slip within the step (M: the two
-        // points' mobility along the slip), as a backward-Euler step of the contact does. Taken
-        // explicitly the friction reverses the slip within a step once c_f h M > 1 (a seat under
-        // kN of belt load) and its booked dissipation runs ahead of the work it does.
+        // more than half the force |v_t| / (h M) that would stop the slip within the step (M: the
+        // two points' mobility along the slip), as a backward-Euler step of the contact does;
+        // half, so that two such contacts on one body (the buttocks on cushion and back) together
+        // stop it rather than reverse it. Taken explicitly the friction reverses the slip within a
+        // step once c_f h M > 1 (a seat under kN of belt load) and its booked dissipation runs
+        // ahead of the work it does.
         const double muN = friction_.coefficient * r.force;
         const double speed = slip.norm();
         const Vec3 t = slip / speed;
         const double M = sys.pointMobility(a_.body, c.p_W, t) + sys.pointMobility(b.body, c.p_W, t);
         double cStep = muN / std::max(speed, friction_.slipSpeed);
-        if (M > 0.0) cStep = std::min(cStep, 1.0 / (ctx.h * M));
+        if (M > 0.0) cStep = std::min(cStep, 0.5 / (ctx.h * M));
         f -= cStep * slip;
         total.dissipationPower += cStep * slip.squaredNorm();
       }

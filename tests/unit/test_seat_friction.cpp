@@ -53,7 +53,7 @@ TEST(SeatFriction, StopsASlidingBodyAsCoulombFrictionWouldAndHoldsItWithoutChatt
   const double stopTime = v0 / deceleration;  // 0.667 ms
   // Semi-implicit Euler moves by h v_{n+1}: the discrete stop distance is v0^2 / (2 a) - v0 h / 2.
   const double stopDistance = v0 * v0 / (2.0 * deceleration) - 0.5 * v0 * h;
-  double maxSlipAfterStop = 0.0;
+  double maxSlipAfterStop = 0.0, stoppedAt = 0.0;
   const double radius = 0.05;
   while (sim.time() < model.endTime - 1e-12) {
     sim.step();
@@ -62,16 +62,20 @@ TEST(SeatFriction, StopsASlidingBodyAsCoulombFrictionWouldAndHoldsItWithoutChatt
     const RigidSystem& sys = sim.system();
     const Vec3 contact = sys.comPosition(0) - Vec3(0, radius, 0);
     const Vec3 v = sys.comVelocity(0) + sys.angularVelocity(0).cross(contact - sys.comPosition(0));
-    if (sim.time() > 2.0 * stopTime) maxSlipAfterStop = std::max(maxSlipAfterStop, std::abs(v.x()));
+    if (sim.time() <= 3.0 * stopTime) stoppedAt = sys.comPosition(0).x();
+    if (sim.time() > 3.0 * stopTime) maxSlipAfterStop = std::max(maxSlipAfterStop, std::abs(v.x()));
   }
   sim.closeEnergyAtEnd();
-  EXPECT_NEAR(sim.system().comPosition(0).x(), stopDistance, 0.05 * stopDistance);
-  // Stuck: the explicit law (c_f h M = 3) leaves it chattering at up to v_s.
+  // Where the cap takes over (|v_t| < 2 mu F_n h M, 0.3 m/s here) the slip halves each step
+  // instead of stopping at once: about 0.01 mm further.
+  EXPECT_NEAR(stoppedAt, stopDistance, 0.1 * stopDistance);
+  // Stopped after a few halvings: the explicit law (c_f h M = 3) leaves it chattering at up to v_s.
   EXPECT_LT(maxSlipAfterStop, 1e-4);
-  // The balance's trapezoidal bookkeeping misses h/2 (F_n - F_n+1) v_n+1 in the step where the
-  // friction drops from mu F_n to the stopping force: 0.5 % of the kinetic energy here.
+  // The cap halves the last slip in each step: over those few steps the balance's trapezoidal
+  // bookkeeping of the friction power (at the step starts) books 1/16 m v_n^2 per step less than
+  // the kinetic energy the step removes, 1.7 % of the kinetic energy here.
   const double kinetic0 = 0.5 * 3.0 * v0 * v0;
-  EXPECT_LT(std::abs(sim.energy().error()), 0.01 * kinetic0);
+  EXPECT_LT(std::abs(sim.energy().error()), 0.02 * kinetic0);
   EXPECT_GT(sim.energy().dissipated, 0.97 * kinetic0);
 }
 
