@@ -66,11 +66,15 @@ void setOdeMass(dBodyID id, const BodyInertia& in, const std::string& name) {
 }  // namespace
 
 void RigidSystem::setInertia(int b, const BodyInertia& in) {
-  LEGSIM_ASSERT(!dBodyIsKinematic(bodies_[b].id), "setInertia on a kinematic body");
   Vec3 p = p_WB(b), w = angularVelocity(b);
   Mat3 R = R_WB(b);
   Vec3 v = pointVelocity(b, in.p_BCom);  // of the new centre of mass
+  // ODE's dBodySetMass gives a kinematic body an inverse mass again; a shadow (an FE shaft's
+  // epiphysis lending mass) stays kinematic with its new mass kept for when it is released.
+  const bool kinematic = dBodyIsKinematic(bodies_[b].id) != 0;
+  if (kinematic) dBodySetDynamic(bodies_[b].id);
   setOdeMass(bodies_[b].id, in, bodies_[b].name);
+  if (kinematic) dBodySetKinematic(bodies_[b].id);
   bodies_[b].inertia = in;
   setPose(b, p, R);
   setVelocity(b, v, w);

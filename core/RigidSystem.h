@@ -69,8 +69,8 @@ class RigidSystem {
   void setVelocity(int b, const Vec3& v_WCom, const Vec3& w_WB);
   void setKinematic(int b, bool kinematic);  // moves with its set velocity, unaffected by forces
   void setGravity(int b, bool on);           // whether gravity acts on the body (default on)
-  // Gives a dynamic body new mass properties (mass moving between a body and FE nodes at a
-  // switch); the frame's pose and the velocity of its points are kept.
+  // Gives a body new mass properties (mass moving between a body and FE nodes at a switch); the
+  // frame's pose and the velocity of its points are kept. A kinematic body stays kinematic.
   void setInertia(int b, const BodyInertia& inertia);
 
   // Forces: added for the coming step; ODE clears them after each step. No-ops on kGround.

@@ -332,15 +332,40 @@ void Simulation::switchSubstructures() {
   }
 }
 
+void Simulation::placeShadows() {
+  // ODE moved the shadows on their start velocities over the last step; their holders have them
+  // elsewhere.
+  for (int i : substructures_) {
+    const double* hist = history_.data() + historyOffset_[i];
+    const Substructure& s = substructure(i);
+    if (s.isActive(hist)) s.placeShadows(*sys_, hist, continuous_->data() + stateOffset_[i]);
+  }
+}
+
+void Simulation::exchangeMass(int i, bool in) {
+  // The other active substructures hold the inertia of the bodies they move.
+  std::vector<BodyMassLender::Holder> holders;
+  for (int k : substructures_) {
+    double* hist = history_.data() + historyOffset_[k];
+    if (k != i && substructure(k).isActive(hist))
+      holders.push_back({&substructure(k), hist, continuous_->data() + stateOffset_[k]});
+  }
+  BodyMassLender lender(*sys_, std::move(holders));
+  substructure(i).exchangeMass(in, *sys_, lender, history_.data() + historyOffset_[i],
+                               continuous_->data() + stateOffset_[i]);
+  refixGlue(lender.changedRigidBodies());
+}
+
 void Simulation::switchIn(int i) {
   const Substructure& s = substructure(i);
   double* hist = history_.data() + historyOffset_[i];
+  placeShadows();
   std::vector<int> superseded = s.supersededElements();
   for (size_t k = 0; k < superseded.size(); ++k)
     s.takeOver(k, history_.data() + historyOffset_[superseded[k]], hist);
   double* y = continuous_->data() + stateOffset_[i];
   s.switchIn(time_, *sys_, hist, y);
-  refixGlue(s.exchangeMass(true, *sys_, hist, y));
+  exchangeMass(i, true);
   for (int k : s.releasedFixtures()) dJointDisable(fixtureJoints_[k]);
   for (int b : s.replacedBodies()) sys_->setKinematic(b, true), sys_->setCaptured(b, true);
   continuous_->reset();
@@ -350,6 +375,7 @@ void Simulation::switchOut(int i) {
   const Substructure& s = substructure(i);
   double* hist = history_.data() + historyOffset_[i];
   const std::vector<int>& bodies = s.replacedBodies();
+  placeShadows();
   std::vector<RigidBodyState> r =
       s.switchOut(time_, *sys_, hist, continuous_->data() + stateOffset_[i]);
   for (size_t k = 0; k < bodies.size(); ++k) {
@@ -362,7 +388,7 @@ void Simulation::switchOut(int i) {
     dJointEnable(fixtureJoints_[k]);
     dJointSetFixed(fixtureJoints_[k]);  // glued again where the pieces are now
   }
-  refixGlue(s.exchangeMass(false, *sys_, hist, continuous_->data() + stateOffset_[i]));
+  exchangeMass(i, false);
   std::vector<int> superseded = s.supersededElements();
   for (size_t k = 0; k < superseded.size(); ++k)
     s.handBack(k, hist, history_.data() + historyOffset_[superseded[k]]);

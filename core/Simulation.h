@@ -77,6 +77,8 @@ class Simulation {
   void switchSubstructures();
   void switchIn(int element);
   void switchOut(int element);
+  void placeShadows();
+  void exchangeMass(int element, bool in);
   void refixGlue(const std::vector<int>& bodies);
   const Substructure& substructure(int element) const;
   void endSubstructureSteps();

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/ForceElement.h"
+#include "core/MassLending.h"
 
 namespace legsim {
 
@@ -62,15 +63,23 @@ class Substructure : public ForceElement {
   }
 
   // Mass that moves between the element and rigid bodies it does not replace (the knee fibres'
-  // nodes and their attachment bodies): at switch-in (`in`, after switchIn) the element takes it,
-  // at switch-out (after switchOut) it gives it back with the nodes' momentum; it sets those
-  // bodies' inertia and velocities, books the energy change, and returns the bodies it changed
-  // (the Simulation sets their glue joints again where they are, as ODE keeps joint offsets from
-  // the centre of mass).
-  virtual std::vector<int> exchangeMass(bool /*in*/, RigidSystem& /*sys*/, double* /*history*/,
-                                        double* /*y*/) const {
-    return {};
-  }
+  // nodes and their attachment bodies): at switch-in (`in`, after switchIn) the element takes it
+  // from the bodies through `lender`, at switch-out (after switchOut) it gives it back with the
+  // nodes' momentum, and it books the energy change. `sys` is read only (the lender changes it);
+  // the bodies are where their holders have them (Simulation::placeShadows before a switch).
+  virtual void exchangeMass(bool /*in*/, const RigidSystem& /*sys*/, MassLender& /*lender*/,
+                            double* /*history*/, double* /*y*/) const {}
+  // While active, the motion and inertia of replaced body b as the element holds them, and their
+  // change by a mass exchange (MassLending.h): only for bodies that may lend mass (an FE shaft's
+  // epiphyses; not the shaft piece, which is the mesh). setBodyMotion also places b's shadow.
+  virtual bool lendsMass(int /*b*/) const { return false; }
+  virtual BodyMotion bodyMotion(int b, const double* history, const double* y) const;
+  virtual void setBodyMotion(int b, const BodyMotion& motion, RigidSystem& sys, double* history,
+                             double* y) const;
+  // While active: puts the shadows of the replaced bodies in ODE where the element has them (at
+  // each step start in apply, and before any switch, so that a switch sees them there).
+  virtual void placeShadows(RigidSystem& /*sys*/, const double* /*history*/,
+                            const double* /*y*/) const {}
 
   // While active, after the continuous state has been advanced over a rigid step (y at its end):
   // the element's end-of-step bookkeeping (mean reactions, outputs).

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -38,10 +39,6 @@ void addKneeFibreSubstructure(Model& model, KneeFibreSpec spec, const std::strin
     }
     spec.ligaments.push_back({element, lig->name(), lig->fibres()});
   }
-  // An FE shaft owns its pieces' inertia (it integrates them in its substeps): they keep theirs.
-  for (const auto& e : model.elements)
-    if (auto* s = dynamic_cast<const Substructure*>(e.get()))
-      for (int b : s->replacedBodies()) spec.keepMass.push_back(b);
   spec.gravity = model.gravity;
   if (spec.erosionRampSteps <= 0) {
     // As long as the rigid ligament's ramp (its steps at the rigid step): the substeps of a rigid
@@ -67,6 +64,18 @@ void addKneeFibreSubstructure(Model& model, KneeFibreSpec spec, const std::strin
                          ", which gives the fibres their mass in the window; hold the leg "
                          "elsewhere");
   }
+  // An FE shaft lends its epiphyses' mass while active (it holds their inertia then); its shaft
+  // piece is the mesh and has none to lend.
+  for (const auto& e : model.elements)
+    if (auto* s = dynamic_cast<const Substructure*>(e.get()))
+      for (int b : element->massBodies()) {
+        const auto& moved = s->replacedBodies();
+        if (std::find(moved.begin(), moved.end(), b) != moved.end() && !s->lendsMass(b))
+          throw InputError(element->name() + ": a fibre is attached to " + model.bodies[b].name +
+                           ", which " + s->name() +
+                           " replaces by its mesh; attach it to an "
+                           "epiphysis");
+      }
   double mass = 0.0;
   for (int f = 0; f < element->fibreCount(); ++f) mass += element->fibreMass(f);
   char note[240];

@@ -54,19 +54,16 @@ FeModelSpec chainModel(const KneeFibreSpec& s) {
 KneeFibreSubstructure::KneeFibreSubstructure(KneeFibreSpec spec)
     : Substructure(spec.name), spec_(std::move(spec)), fe_(chainModel(spec_)) {
   const int n = spec_.barsPerFibre;
-  auto kept = [&](int b) {
-    return std::find(spec_.keepMass.begin(), spec_.keepMass.end(), b) != spec_.keepMass.end();
-  };
   for (size_t l = 0; l < spec_.ligaments.size(); ++l)
     for (size_t i = 0; i < spec_.ligaments[l].fibres.size(); ++i) {
       const auto& pts = spec_.ligaments[l].fibres[i].path.points();
       Fibre f{static_cast<int>(l), static_cast<int>(i),       fibreCount() * (n + 1),
               fibreCount() * n,    {pts.front(), pts.back()}, {0.5, 0.5}};
-      bool keep0 = kept(f.ends[0].body) || f.ends[0].body == kGround;
-      bool keep1 = kept(f.ends[1].body) || f.ends[1].body == kGround;
+      // The world has no mass to lend.
+      bool keep0 = f.ends[0].body == kGround, keep1 = f.ends[1].body == kGround;
       if (keep0 && keep1)
         throw InputError(name() + ": fibre " + spec_.ligaments[l].fibres[i].name +
-                         " joins two bodies that cannot take its mass");
+                         " joins the world to itself: no body can lend its mass");
       f.weight[0] = keep0 ? 0.0 : 1.0, f.weight[1] = keep1 ? 0.0 : 1.0;
       for (int e = 0; e < 2; ++e)
         if (f.weight[e] > 0.0 &&

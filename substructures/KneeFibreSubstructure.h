@@ -11,12 +11,12 @@
 //
 // While active the rigid Ligament elements do not act (Substructure::supersededElements) and
 // their channels read the chains. Mass: at switch-in each interior node takes its mass from the
-// attachment bodies (weights 1 - s and s at its fraction s along the fibre; all from one body
-// when the other is part of an FE shaft, whose inertia that element owns) with the velocity that
-// mass had on them, so linear and angular momentum are kept exactly; at switch-out the bodies
-// take the mass and the nodes' momentum back. What the rigid state cannot hold (the chains'
-// strain energy beyond the rigid fibres', the nodes' motion relative to the bodies) is booked as
-// dissipated.
+// two attachment bodies (weights 1 - s and s at its fraction s along the fibre) with the velocity
+// that mass had on them, so linear and angular momentum are kept exactly; at switch-out the
+// bodies take the mass and the nodes' momentum back. A body that is an FE shaft's epiphysis
+// lends through that element, which holds its inertia then (core/MassLending.h, ADR 0016). What the
+// rigid state cannot hold (the chains' strain energy beyond the rigid fibres', the nodes' motion
+// relative to the bodies) is booked as dissipated.
 #include <memory>
 #include <string>
 #include <vector>
@@ -40,7 +40,6 @@ struct KneeFibreSpec {
   int barsPerFibre = 4;
   std::vector<double> fibreArea;  // m^2 per fibre, in the order of the ligaments' fibres
   double density = 1100.0;        // kg/m^3
-  std::vector<int> keepMass;      // bodies that must not give or take mass (FE shaft pieces)
   Vec3 gravity = Vec3::Zero();
   // Substeps of a failed bar's elimination ramp (Soni 2007: 100); 0: as long as the rigid
   // ligament's ramp (addKneeFibreSubstructure).
@@ -57,7 +56,7 @@ class KneeFibreSubstructure final : public Substructure {
   int nodeCount() const { return fe_.nodeCount(); }
   double fibreMass(int f) const;  // kg on the fibre's interior nodes
   const std::vector<double>& interiorMass() const { return mass_; }  // kg per node, 0 on ends
-  const std::vector<int>& massBodies() const { return bodies_; }     // bodies that give the mass
+  const std::vector<int>& massBodies() const { return bodies_; }     // bodies that lend the mass
 
   // Substructure
   const std::vector<int>& replacedBodies() const override { return none_; }
@@ -71,8 +70,8 @@ class KneeFibreSubstructure final : public Substructure {
   void switchIn(double t, const RigidSystem& sys, double* history, double* y) const override;
   std::vector<RigidBodyState> switchOut(double t, const RigidSystem& sys, double* history,
                                         const double* y) const override;
-  std::vector<int> exchangeMass(bool in, RigidSystem& sys, double* history,
-                                double* y) const override;
+  void exchangeMass(bool in, const RigidSystem& sys, MassLender& lender, double* history,
+                    double* y) const override;
   void endStep(const double* y, double* history) const override;
   void fixtureWrench(int, const RigidSystem&, const double*, dJointFeedback&) const override {}
   std::vector<std::string> supersededChannels() const override;
@@ -120,7 +119,6 @@ class KneeFibreSubstructure final : public Substructure {
   double fibreDamage(int f, const double* history, double* failureTime) const;
   double rigidEnergy(const RigidSystem& sys, const double* history) const;
   double nodeEnergy(const double* y) const;  // kinetic and gravity, interior nodes
-  double bodyEnergy(const RigidSystem& sys, int b) const;
   void calcLigamentOutputs(const double* y, double* history) const;
   double rampLoss(double elastic, const double* history) const;
 

@@ -25,30 +25,6 @@ BodyInertia readInertia(const double* p) {
   return in;
 }
 
-// Inertia of point masses about the origin of their frame: m (|q|^2 E - q q^T).
-Mat3 pointInertia(double m, const Vec3& q) {
-  return m * (q.squaredNorm() * Mat3::Identity() - q * q.transpose());
-}
-
-// The body's inertia with point masses m_j at body-frame points q_j added (sign +1) or removed
-// (-1).
-BodyInertia addPointMasses(BodyInertia in, const std::vector<double>& m, const std::vector<Vec3>& q,
-                           double sign) {
-  Mat3 I_O = in.I_Com + pointInertia(in.mass, in.p_BCom);
-  Vec3 first = in.mass * in.p_BCom;
-  double mass = in.mass;
-  for (size_t j = 0; j < m.size(); ++j) {
-    I_O += sign * pointInertia(m[j], q[j]);
-    first += sign * m[j] * q[j];
-    mass += sign * m[j];
-  }
-  BodyInertia out;
-  out.mass = mass;
-  out.p_BCom = first / mass;
-  out.I_Com = I_O - pointInertia(mass, out.p_BCom);
-  return out;
-}
-
 }  // namespace
 
 void KneeFibreSubstructure::takeOver(size_t k, const double* lig, double* history) const {
@@ -120,13 +96,6 @@ std::vector<RigidBodyState> KneeFibreSubstructure::switchOut(double, const Rigid
   return {};
 }
 
-double KneeFibreSubstructure::bodyEnergy(const RigidSystem& sys, int b) const {
-  const BodyInertia& in = sys.inertia(b);
-  Vec3 w_B = sys.R_WB(b).transpose() * sys.angularVelocity(b);
-  return 0.5 * in.mass * sys.comVelocity(b).squaredNorm() + 0.5 * w_B.dot(in.I_Com * w_B) -
-         in.mass * spec_.gravity.dot(sys.comPosition(b));
-}
-
 double KneeFibreSubstructure::nodeEnergy(const double* y) const {
   const double* v = y + 3 * nodeCount();
   double e = 0.0;
@@ -150,16 +119,21 @@ double KneeFibreSubstructure::rigidEnergy(const RigidSystem& sys, const double* 
   return e;
 }
 
-std::vector<int> KneeFibreSubstructure::exchangeMass(bool in, RigidSystem& sys, double* history,
-                                                     double* y) const {
+void KneeFibreSubstructure::exchangeMass(bool in, const RigidSystem& sys, MassLender& lender,
+                                         double* history, double* y) const {
+  // Each body lends (and takes back) its shares of the interior nodes' mass as one inertia,
+  // through whoever holds the body (ODE, or the FE shaft that moves it: MassLending.h). The
+  // energy the switch cannot carry over is booked as dissipated: at switch-in the rigid fibres'
+  // strain energy against the chains' and the nodes' kinetic energy against what the bodies gave
+  // (less where a node's two shares moved differently), at switch-out the reverse.
   const int n = spec_.barsPerFibre;
   const double* x = y;
   const double* v = y + 3 * nodeCount();
-  double before = nodeEnergy(y) + elasticEnergy(y, history), after = 0.0;
-  if (in) before = rigidEnergy(sys, history), after = nodeEnergy(y) + elasticEnergy(y, history);
+  const double chains = nodeEnergy(y) + elasticEnergy(y, history);
+  double loss = in ? rigidEnergy(sys, history) - chains : chains;
   for (size_t k = 0; k < bodies_.size(); ++k) {
     const int body = bodies_[k];
-    double* stored = history + layout_->inertia + 13 * k;
+    double* lent = history + layout_->inertia + 13 * k;
     // The interior nodes' shares of mass on this body, their places and momentum.
     std::vector<double> m;
     std::vector<Vec3> q;
@@ -180,33 +154,20 @@ std::vector<int> KneeFibreSubstructure::exchangeMass(bool in, RigidSystem& sys, 
         }
       }
     if (in) {
-      before += bodyEnergy(sys, body);
-      BodyInertia full = sys.inertia(body);
-      writeInertia(stored, full);
-      sys.setInertia(body, addPointMasses(full, m, q, -1.0));  // the velocity field is kept
-      after += bodyEnergy(sys, body);
-      continue;
+      BodyInertia part = pointMassInertia(m, q);
+      writeInertia(lent, part);
+      loss -= lender.lend(body, part);  // the velocity field is kept
+    } else {
+      // The body takes back what it lent with the nodes' linear and angular momentum.
+      loss -= lender.takeBack(body, readInertia(lent), P, L);
     }
-    // Switch-out: the body takes its mass back with the nodes' linear and angular momentum.
-    before += bodyEnergy(sys, body);
-    const BodyInertia& red = sys.inertia(body);
-    Vec3 c = sys.comPosition(body), vc = sys.comVelocity(body), w = sys.angularVelocity(body);
-    P += red.mass * vc;
-    L += R * red.I_Com * R.transpose() * w + c.cross(red.mass * vc);
-    BodyInertia full = readInertia(stored);
-    sys.setInertia(body, full);
-    Vec3 c1 = sys.comPosition(body);
-    Mat3 I_W = R * full.I_Com * R.transpose();
-    sys.setVelocity(body, P / full.mass, I_W.ldlt().solve(L - c1.cross(P)));
-    after += bodyEnergy(sys, body);
   }
   if (!in) {
-    after += rigidEnergy(sys, history);
+    loss -= rigidEnergy(sys, history);
     // The bars' ramp losses while active, now a fixed amount.
     history[Layout::kSwitchLoss] += rampLoss(elasticEnergy(y, history), history);
   }
-  history[Layout::kSwitchLoss] += before - after;
-  return bodies_;
+  history[Layout::kSwitchLoss] += loss;
 }
 
 }  // namespace legsim

@@ -28,6 +28,8 @@ struct ShaftSubstructure::Layout {
   static constexpr int kCouplingWork = 58;  // J: the shaft loads' work on the nodes less on the
                                             // shadow, since switch-in
   static constexpr int kSections = 59;      // 2 per output section: axial force, bending moment
+  int tieInertia = 0;                       // 13 per epiphysis: mass, CoM (body frame), I_Com
+                                            // (rows): lent mass leaves it (MassLending.h)
   int tiedLocal = 0;                        // 3 per tied node: from its body's CoM, body axes
   int fInt = 0, fExt = 0;                   // 3 per node, N
   int fe = 0;                               // the FE model's history
@@ -95,7 +97,8 @@ ShaftSubstructure::ShaftSubstructure(ShaftSubstructureSpec spec)
   }
 
   Layout& L = *layout_;
-  L.tiedLocal = Layout::kSections + 2 * std::max(0, spec_.sections.count);
+  L.tieInertia = Layout::kSections + 2 * std::max(0, spec_.sections.count);
+  L.tiedLocal = L.tieInertia + 13 * kTies;
   L.fInt = L.tiedLocal + 3 * tied;
   L.fExt = L.fInt + 3 * n;
   L.fe = L.fExt + 3 * n;
@@ -104,8 +107,20 @@ ShaftSubstructure::ShaftSubstructure(ShaftSubstructureSpec spec)
 
 ShaftSubstructure::~ShaftSubstructure() = default;
 
-const BodyInertia& ShaftSubstructure::tieInertia(int k) const {
-  return k == 0 ? spec_.proximalInertia : spec_.distalInertia;
+BodyInertia ShaftSubstructure::tieInertia(const double* history, int k) const {
+  const double* p = history + layout_->tieInertia + 13 * k;
+  BodyInertia in;
+  in.mass = p[0];
+  in.p_BCom = vec(p + 1);
+  for (int j = 0; j < 9; ++j) in.I_Com(j / 3, j % 3) = p[4 + j];
+  return in;
+}
+
+void ShaftSubstructure::setTieInertia(double* history, int k, const BodyInertia& in) const {
+  double* p = history + layout_->tieInertia + 13 * k;
+  p[0] = in.mass;
+  put(p + 1, in.p_BCom);
+  for (int j = 0; j < 9; ++j) p[4 + j] = in.I_Com(j / 3, j % 3);
 }
 
 double* ShaftSubstructure::part(double* y, int k) const { return y + 6 * nodeCount() + 13 * k; }
@@ -119,8 +134,9 @@ const double* ShaftSubstructure::feHistory(const double* history) const {
 
 int ShaftSubstructure::historySize() const { return layout_->size; }
 
-void ShaftSubstructure::initHistory(const RigidSystem&, double* history) const {
+void ShaftSubstructure::initHistory(const RigidSystem& sys, double* history) const {
   std::fill_n(history, layout_->size, 0.0);
+  for (int k = 0; k < kTies; ++k) setTieInertia(history, k, sys.inertia(ties_[k].body));
   spec_.fe->initHistory(history + layout_->fe);
 }
 
@@ -157,7 +173,9 @@ void ShaftSubstructure::switchIn(double t, const RigidSystem& sys, double* histo
   double* local = history + layout_->tiedLocal;
   for (int k = 0; k < kTies; ++k) {
     int body = ties_[k].body;
-    const BodyInertia& in = tieInertia(k);
+    // What the body has now: less the mass it lent before the window (the knee fibres' nodes).
+    setTieInertia(history, k, sys.inertia(body));
+    const BodyInertia in = sys.inertia(body);
     RigidPart r;
     r.c = sys.comPosition(body);
     r.q = Quat(sys.R_WB(body));
@@ -232,8 +250,9 @@ void ShaftSubstructure::calcRigidReference(const double* y, double* out) const {
   for (int i = 0; i < nodeCount(); ++i) put(out + 3 * i, fit.R_WB * vec(&X[3 * i]) + fit.p_WB);
 }
 
-RigidBodyState ShaftSubstructure::epiphysisState(const double* y, int k) const {
-  const BodyInertia& in = tieInertia(k);
+RigidBodyState ShaftSubstructure::epiphysisState(const double* y, const double* history,
+                                                 int k) const {
+  const BodyInertia in = tieInertia(history, k);
   RigidPart r = RigidPart::read(part(y, k));
   RigidBodyState s;
   s.R_WB = r.q.toRotationMatrix();
@@ -247,14 +266,14 @@ std::vector<RigidBodyState> ShaftSubstructure::switchOut(double, const RigidSyst
                                                          double* history, const double* y) const {
   std::vector<RigidBodyState> out(3);
   fitRigidMotion(y, out[0], spec_.nodeMass);
-  out[1] = epiphysisState(y, 0);
-  out[2] = epiphysisState(y, 1);
+  out[1] = epiphysisState(y, history, 0);
+  out[2] = epiphysisState(y, history, 1);
   // What rigid bodies cannot hold (strain energy, the nodes' motion relative to the fit) is lost
   // at the switch: booked as dissipated so the balance stays closed.
   double rigid = 0.0;
-  const BodyInertia* inertia[] = {&spec_.inertia, &spec_.proximalInertia, &spec_.distalInertia};
+  const BodyInertia inertia[] = {spec_.inertia, tieInertia(history, 0), tieInertia(history, 1)};
   for (int b = 0; b < 3; ++b) {
-    const BodyInertia& in = *inertia[b];
+    const BodyInertia& in = inertia[b];
     Vec3 w_B = out[b].R_WB.transpose() * out[b].w_WB;
     rigid += 0.5 * in.mass * out[b].v_WCom.squaredNorm() + 0.5 * w_B.dot(in.I_Com * w_B) -
              in.mass * spec_.gravity.dot(out[b].p_WB + out[b].R_WB * in.p_BCom);
@@ -271,7 +290,7 @@ void ShaftSubstructure::moveTiedNodes(const double* y, const double* history, do
   const double* local = history + layout_->tiedLocal;
   for (int k = 0; k < kTies; ++k) {
     RigidPart r = RigidPart::read(part(y, k));
-    Vec3 w = r.omega(tieInertia(k));
+    Vec3 w = r.omega(tieInertia(history, k));
     for (int i : ties_[k].nodes) {
       Vec3 arm = positions ? Vec3(r.q * vec(local)) : Vec3(vec(x + 3 * i) - r.c);
       if (positions) put(x + 3 * i, r.c + arm);
@@ -312,13 +331,13 @@ void ShaftSubstructure::kick(double dt, double* y, const double* history) const 
     const double* tie = history + Layout::kTieNow + 6 * k;
     const double* load = history + Layout::kEpiLoad + 6 * k;
     RigidPart r = RigidPart::read(part(y, k));
-    r.v += 0.5 * dt * (vec(tie) + vec(load)) / tieInertia(k).mass;
+    r.v += 0.5 * dt * (vec(tie) + vec(load)) / history[layout_->tieInertia + 13 * k];
     r.L += 0.5 * dt * (vec(tie + 3) + vec(load + 3));
     r.write(part(y, k));
   }
 }
 
-void ShaftSubstructure::drift(double dt, double* y) const {
+void ShaftSubstructure::drift(double dt, double* y, const double* history) const {
   const int n = nodeCount();
   double* x = y;
   const double* v = y + 3 * n;
@@ -328,7 +347,7 @@ void ShaftSubstructure::drift(double dt, double* y) const {
   for (int k = 0; k < kTies; ++k) {
     RigidPart r = RigidPart::read(part(y, k));
     r.c += dt * r.v;
-    Vec3 w = r.omega(tieInertia(k));
+    Vec3 w = r.omega(tieInertia(history, k));
     double angle = w.norm() * dt;
     if (angle > 0.0) r.q = (Quat(Eigen::AngleAxisd(angle, w.normalized())) * r.q).normalized();
     r.write(part(y, k));
@@ -360,7 +379,7 @@ void ShaftSubstructure::evolveFast(double t0, double t1, double* y, double* hist
     for (int k = 0; k < kTies; ++k) {
       int body = ties_[k].body;
       Vec3 c = vec(part(y, k));
-      Vec3 F = tieInertia(k).mass * g, T = Vec3::Zero();
+      Vec3 F = history[layout_->tieInertia + 13 * k] * g, T = Vec3::Zero();
       for (const auto& load : sys.forceLog(body)->forces) {
         if (load.couple) {
           T += load.f_W;
@@ -381,7 +400,7 @@ void ShaftSubstructure::evolveFast(double t0, double t1, double* y, double* hist
     // Velocity Verlet (central differences; internal forces at the half-step velocity).
     kick(dt, y, history);
     history[Layout::kCouplingWork] += dt * loadPower(y, history);
-    drift(dt, y);
+    drift(dt, y, history);
     moveTiedNodes(y, history, x, v);
     fe.calcInternalForces(x, v, dt, t0 + (s + 1) * dt, feHist, history + layout_->fInt);
     sumTieReaction(y, history);
@@ -485,7 +504,7 @@ double ShaftSubstructure::storedEnergy(const double* y, const double* history) c
          spec_.nodeMass[i] * spec_.gravity.dot(vec(x + 3 * i));
   }
   for (int k = 0; k < kTies; ++k) {
-    const BodyInertia& in = tieInertia(k);
+    const BodyInertia in = tieInertia(history, k);
     RigidPart r = RigidPart::read(part(y, k));
     e += 0.5 * in.mass * r.v.squaredNorm() + 0.5 * r.omega(in).dot(r.L) -
          in.mass * spec_.gravity.dot(r.c);
@@ -500,15 +519,7 @@ EnergyReport ShaftSubstructure::apply(RigidSystem& sys, double* history,
   r.dissipatedState =
       e.plastic + e.hourglass + e.bulkViscosity + e.eroded + history[Layout::kSwitchLoss];
   if (!isActive(history)) return r;
-  // The shadows in ODE go where the pieces are, so that contacts and paths see them there.
-  RigidBodyState s[3];
-  fitShadow(ctx.state, history, s[0]);
-  s[1] = epiphysisState(ctx.state, 0);
-  s[2] = epiphysisState(ctx.state, 1);
-  for (int b = 0; b < 3; ++b) {
-    sys.setPose(bodies_[b], s[b].p_WB, s[b].R_WB);
-    sys.setVelocity(bodies_[b], s[b].v_WCom, s[b].w_WB);
-  }
+  placeShadows(sys, history, ctx.state);
   r.stored = storedEnergy(ctx.state, history);
   history[Layout::kStored] = r.stored;
   return r;
@@ -550,20 +561,70 @@ void ShaftSubstructure::fixtureWrench(int k, const RigidSystem& sys, const doubl
   }
 }
 
-Vec3 ShaftSubstructure::linearMomentum(const double* y) const {
+Vec3 ShaftSubstructure::linearMomentum(const double* y, const double* history) const {
   // Tied nodes have zero mass here: their motion is their epiphysis's.
   Vec3 P = calcMomentum(spec_.nodeMass, y, velocities(y), Vec3::Zero()).linear;
-  for (int k = 0; k < kTies; ++k) P += tieInertia(k).mass * RigidPart::read(part(y, k)).v;
+  for (int k = 0; k < kTies; ++k) P += tieInertia(history, k).mass * RigidPart::read(part(y, k)).v;
   return P;
 }
 
-Vec3 ShaftSubstructure::angularMomentum(const double* y, const Vec3& p_WO) const {
+Vec3 ShaftSubstructure::angularMomentum(const double* y, const double* history,
+                                        const Vec3& p_WO) const {
   Vec3 L = calcMomentum(spec_.nodeMass, y, velocities(y), p_WO).angular;
   for (int k = 0; k < kTies; ++k) {
     RigidPart r = RigidPart::read(part(y, k));
-    L += r.L + (r.c - p_WO).cross(tieInertia(k).mass * r.v);
+    L += r.L + (r.c - p_WO).cross(tieInertia(history, k).mass * r.v);
   }
   return L;
+}
+
+void ShaftSubstructure::placeShadows(RigidSystem& sys, const double* history,
+                                     const double* y) const {
+  // The shadows in ODE go where the pieces are, so that contacts and paths see them there.
+  RigidBodyState s[3];
+  fitShadow(y, history, s[0]);
+  s[1] = epiphysisState(y, history, 0);
+  s[2] = epiphysisState(y, history, 1);
+  for (int b = 0; b < 3; ++b) {
+    sys.setPose(bodies_[b], s[b].p_WB, s[b].R_WB);
+    sys.setVelocity(bodies_[b], s[b].v_WCom, s[b].w_WB);
+  }
+}
+
+int ShaftSubstructure::tieOf(int b) const {
+  for (int k = 0; k < kTies; ++k)
+    if (ties_[k].body == b) return k;
+  return -1;
+}
+
+bool ShaftSubstructure::lendsMass(int b) const { return tieOf(b) >= 0; }
+
+BodyMotion ShaftSubstructure::bodyMotion(int b, const double* history, const double* y) const {
+  const int k = tieOf(b);
+  LEGSIM_ASSERT(k >= 0, name() + ": body " + std::to_string(b) + " is not an epiphysis");
+  RigidBodyState s = epiphysisState(y, history, k);
+  return {tieInertia(history, k), s.p_WB, s.R_WB, s.v_WCom, s.w_WB};
+}
+
+void ShaftSubstructure::setBodyMotion(int b, const BodyMotion& m, RigidSystem& sys, double* history,
+                                      double* y) const {
+  // The epiphysis with new mass properties (the knee fibres' nodes' mass lent or given back): its
+  // centre of mass moves in the piece, so the tied nodes' offsets from it move the other way.
+  const int k = tieOf(b);
+  LEGSIM_ASSERT(k >= 0, name() + ": body " + std::to_string(b) + " is not an epiphysis");
+  const Vec3 shift = m.inertia.p_BCom - tieInertia(history, k).p_BCom;  // body frame
+  setTieInertia(history, k, m.inertia);
+  RigidPart r = RigidPart::read(part(y, k));
+  r.c = m.p_WB + m.R_WB * m.inertia.p_BCom;
+  r.v = m.v_WCom;
+  r.L = r.inertiaWorld(m.inertia) * m.w_WB;
+  r.write(part(y, k));
+  double* local = history + layout_->tiedLocal;
+  for (int j = 0; j < k; ++j) local += 3 * ties_[j].nodes.size();
+  for (size_t i = 0; i < ties_[k].nodes.size(); ++i) put(local + 3 * i, vec(local + 3 * i) - shift);
+  sys.setInertia(b, m.inertia);
+  sys.setPose(b, m.p_WB, m.R_WB);
+  sys.setVelocity(b, m.v_WCom, m.w_WB);
 }
 
 void ShaftSubstructure::listChannels(std::vector<ChannelSpec>& out) const {

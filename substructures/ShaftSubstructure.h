@@ -15,6 +15,8 @@
 // them in proportion to the bone mass (addShaftSubstructure). Switch-in sets v + w x r on the
 // nodes; switch-out gives the body the mesh's linear and angular momentum: both conserve
 // momentum exactly (tests/unit/test_shaft_substructure.cpp).
+// The epiphyses' inertia is taken from the bodies at switch-in and kept in the history: they lend
+// the knee fibres' nodes' mass while active (lendsMass, setBodyMotion; ADR 0016).
 //
 // Nodes advance by central differences (velocity Verlet; internal forces at the half-step
 // velocity, as LS-DYNA) with the stable step of the mesh, inside the multirate step of
@@ -46,8 +48,7 @@ struct ShaftSubstructureSpec {
   std::vector<double> nodeMass;  // kg per node: bone plus spread soft tissue; 0 on tied nodes
   BodyInertia inertia;           // the free nodes' lumped inertia in the bone frame (= the shaft
                                  // body's, set by addShaftSubstructure)
-  BodyInertia proximalInertia, distalInertia;  // of the epiphysis bodies
-  Vec3 gravity = Vec3::Zero();                 // m/s^2
+  Vec3 gravity = Vec3::Zero();   // m/s^2
   // Section loads that replace the rigid-mode ones inside the window (the femur's 16 sections,
   // injury/FemurSections.h: same names, places and conventions); count 0: none.
   ShaftSectionsSpec sections = [] {
@@ -77,6 +78,13 @@ class ShaftSubstructure final : public Substructure {
   void endStep(const double* y, double* history) const override;
   void fixtureWrench(int k, const RigidSystem& sys, const double* history,
                      dJointFeedback& out) const override;
+  // The epiphyses lend mass (the knee fibres' nodes'); their inertia, taken from the bodies at
+  // switch-in, is kept in the history.
+  bool lendsMass(int b) const override;
+  BodyMotion bodyMotion(int b, const double* history, const double* y) const override;
+  void setBodyMotion(int b, const BodyMotion& motion, RigidSystem& sys, double* history,
+                     double* y) const override;
+  void placeShadows(RigidSystem& sys, const double* history, const double* y) const override;
 
   // ForceElement
   int historySize() const override;
@@ -96,8 +104,8 @@ class ShaftSubstructure final : public Substructure {
   void supersedeChannels(const double* history, double* out) const override;
 
   // Linear and angular momentum (about p_WO) of the free nodes and the epiphyses in state y.
-  Vec3 linearMomentum(const double* y) const;
-  Vec3 angularMomentum(const double* y, const Vec3& p_WO) const;
+  Vec3 linearMomentum(const double* y, const double* history) const;
+  Vec3 angularMomentum(const double* y, const double* history, const Vec3& p_WO) const;
   // Positions and velocities of the nodes in y (3 * nodes each).
   static const double* positions(const double* y) { return y; }
   const double* velocities(const double* y) const { return y + 3 * nodeCount(); }
@@ -115,15 +123,17 @@ class ShaftSubstructure final : public Substructure {
   };
   void fitRigidMotion(const double* y, RigidBodyState& out, const std::vector<double>& mass) const;
   void fitShadow(const double* y, const double* history, RigidBodyState& out) const;
-  RigidBodyState epiphysisState(const double* y, int k) const;
-  const BodyInertia& tieInertia(int k) const;
+  RigidBodyState epiphysisState(const double* y, const double* history, int k) const;
+  BodyInertia tieInertia(const double* history, int k) const;
+  void setTieInertia(double* history, int k, const BodyInertia& in) const;
+  int tieOf(int body) const;  // the tie whose body this is, -1 none
   double* part(double* y, int k) const;
   const double* part(const double* y, int k) const;
   void moveTiedNodes(const double* y, const double* history, double* x, double* v,
                      bool positions = true) const;
   void sumTieReaction(const double* y, double* history) const;
   void kick(double dt, double* y, const double* history) const;
-  void drift(double dt, double* y) const;
+  void drift(double dt, double* y, const double* history) const;
   double storedEnergy(const double* y, const double* history) const;
   // The ring coupling's energy error (docs/fe.md, "After a fracture"): the loads on the shaft
   // act on the nodes, their elements book them at the shadow's motion.

@@ -65,8 +65,6 @@ void addShaftSubstructure(Model& model, ShaftSubstructureSpec spec, FeModelSpec 
   in.I_Com = mp.I_Com;
   shaft.inertia = in;
   spec.inertia = in;
-  spec.proximalInertia = model.bodies.at(spec.proximal).inertia;
-  spec.distalInertia = model.bodies.at(spec.distal).inertia;
   spec.gravity = model.gravity;
   char note[240];
   std::snprintf(note, sizeof note,

@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include "core/Error.h"
+#include "core/MassLending.h"
 #include "input/Embedded.h"
 #include "substructures/KneeFibreSubstructure.h"
+#include "substructures/ShaftSubstructure.h"
 #include "support/Bodies.h"
 #include "support/ScenarioRun.h"
 
@@ -119,7 +121,8 @@ TEST(KneeFibres, SwitchInAndOutKeepLinearAndAngularMomentum) {
   for (size_t k = 0; k < superseded.size(); ++k)
     s.takeOver(k, in.sim().elementHistory(superseded[k]), c.history.data());
   s.switchIn(in.sim().time(), sys, c.history.data(), c.state.data());
-  s.exchangeMass(true, sys, c.history.data(), c.state.data());
+  BodyMassLender lender(sys, {});  // both bodies rigid: ODE holds their inertia
+  s.exchangeMass(true, sys, lender, c.history.data(), c.state.data());
   Vec3 P1 = sys.linearMomentum() + s.linearMomentum(c.state.data());
   Vec3 L1 = sys.angularMomentum(Vec3::Zero()) + s.angularMomentum(c.state.data(), Vec3::Zero());
   EXPECT_GT(s.linearMomentum(c.state.data()).norm(), 1e-4);  // the nodes carry some of it
@@ -134,7 +137,8 @@ TEST(KneeFibres, SwitchInAndOutKeepLinearAndAngularMomentum) {
   Vec3 P2 = sys2.linearMomentum() + s2.linearMomentum(d.state.data());
   Vec3 L2 = sys2.angularMomentum(Vec3::Zero()) + s2.angularMomentum(d.state.data(), Vec3::Zero());
   s2.switchOut(out.sim().time(), sys2, d.history.data(), d.state.data());
-  s2.exchangeMass(false, sys2, d.history.data(), d.state.data());
+  BodyMassLender lender2(sys2, {});
+  s2.exchangeMass(false, sys2, lender2, d.history.data(), d.state.data());
   EXPECT_LT((sys2.linearMomentum() - P2).norm(), 1e-9 * P2.norm());
   EXPECT_LT((sys2.angularMomentum(Vec3::Zero()) - L2).norm(), 1e-9 * L2.norm());
 }
@@ -190,14 +194,167 @@ TEST(KneeFibres, ScenarioErrorsNameTheKey) {
             std::string::npos);
 }
 
-TEST(KneeFibres, WithAnFeTibiaTheFibresTakeTheirMassFromTheFemur) {
-  // kajzer_shear_20kmh_knee_fe: the tibia's proximal piece moves with the shaft mesh, which owns
-  // its inertia; the femur's distal piece lends all the nodes' mass.
+TEST(KneeFibres, WithAnFeTibiaBothKneeBonesLendTheNodesMass) {
+  // kajzer_shear_20kmh_knee_fe: the tibia's proximal piece moves with the shaft mesh, which holds
+  // its inertia in the window and lends through it; the femur's distal piece lends through ODE.
   auto m = loadScenarioFile("kajzer_shear_20kmh_knee_fe");
   const auto& s = fibres(*m);
-  ASSERT_EQ(s.massBodies().size(), 1u);
+  ASSERT_EQ(s.massBodies().size(), 2u);
   EXPECT_EQ(m->bodies[s.massBodies()[0]].name, "right.femur_dist");
+  EXPECT_EQ(m->bodies[s.massBodies()[1]].name, "right.tibia_prox");
   EXPECT_EQ(s.fibreCount(), 42);
+}
+
+// pedestrian_below_knee_passive_fe (the struck leg's femur and tibia shafts FE from 1 ms before
+// contact, at 0 s), 8 mm meshes for speed, with the knee ligaments as FE chains in `window`.
+std::unique_ptr<Model> pedestrianWithFeKnee(const std::string& window) {
+  std::string text = embeddedFile("scenarios/pedestrian_below_knee_passive_fe.toml");
+  text += "\n[[substructures]]\nregion = \"right.knee_ligaments\"\n" + window + "\n";
+  return loadScenario(
+      text, "pedestrian_fe_knee.toml",
+      {"substructures[0].element_size=\"8 mm\"", "substructures[1].element_size=\"8 mm\""});
+}
+
+// The run's two shafts on copies of their slices, with the lender that routes their epiphyses to
+// them, and the momentum of the rigid bodies plus the shafts (about the origin).
+struct ShaftCopies {
+  std::vector<const ShaftSubstructure*> shafts;
+  std::vector<Slices> slices;
+  ShaftCopies(ScenarioRun& run) {
+    for (const auto& e : run.model().elements)
+      if (auto* s = dynamic_cast<const ShaftSubstructure*>(e.get())) {
+        shafts.push_back(s);
+        slices.push_back(copySlices(run, *s));
+        // Shadows where the shaft has its pieces, as the Simulation puts them before a switch.
+        s->placeShadows(run.sim().system(), slices.back().history.data(),
+                        slices.back().state.data());
+      }
+  }
+  BodyMassLender lender(RigidSystem& sys) {
+    std::vector<BodyMassLender::Holder> holders;
+    for (size_t k = 0; k < shafts.size(); ++k)
+      holders.push_back({shafts[k], slices[k].history.data(), slices[k].state.data()});
+    return BodyMassLender(sys, holders);
+  }
+  Vec3 linear(const RigidSystem& sys) const {
+    Vec3 P = sys.linearMomentum();
+    for (size_t k = 0; k < shafts.size(); ++k)
+      P += shafts[k]->linearMomentum(slices[k].state.data(), slices[k].history.data());
+    return P;
+  }
+  Vec3 angular(const RigidSystem& sys) const {
+    Vec3 L = sys.angularMomentum(Vec3::Zero());
+    for (size_t k = 0; k < shafts.size(); ++k)
+      L += shafts[k]->angularMomentum(slices[k].state.data(), slices[k].history.data(),
+                                      Vec3::Zero());
+    return L;
+  }
+  double epiphysisMass(int body) const {
+    for (size_t k = 0; k < shafts.size(); ++k)
+      if (shafts[k]->lendsMass(body))
+        return shafts[k]
+            ->bodyMotion(body, slices[k].history.data(), slices[k].state.data())
+            .inertia.mass;
+    return -1.0;
+  }
+};
+
+TEST(KneeFibres, BothKneeBonesFeSwitchInAndOutKeepLinearAndAngularMomentum) {
+  // Both knee bones' shafts FE from 0 s; the fibres' window opens at 3 ms of the impact, while
+  // the shafts move both attachment pieces, and closes at 6 ms. The pieces lend the nodes' mass
+  // through their shafts and take it back with the nodes' momentum: rigid bodies, shafts and
+  // nodes, about the origin, within 1e-9.
+  ScenarioRun in(pedestrianWithFeKnee("start = \"3 ms\"\nend = \"6 ms\""));
+  in.run(3e-3);  // the window opens at the start of the next step
+  const auto& s = fibres(in.model());
+  RigidSystem& sys = in.sim().system();
+  ShaftCopies shafts(in);
+  ASSERT_EQ(shafts.shafts.size(), 2u);
+  for (int b : s.massBodies()) ASSERT_TRUE(sys.captured(b)) << sys.bodyName(b);
+  Vec3 P0 = shafts.linear(sys), L0 = shafts.angular(sys);
+  ASSERT_GT(P0.norm(), 1.0);
+  const int femur = s.massBodies()[0], tibia = s.massBodies()[1];
+  const double m0 = shafts.epiphysisMass(femur) + shafts.epiphysisMass(tibia);
+  Slices c = copySlices(in, s);
+  auto superseded = s.supersededElements();
+  for (size_t k = 0; k < superseded.size(); ++k)
+    s.takeOver(k, in.sim().elementHistory(superseded[k]), c.history.data());
+  s.switchIn(in.sim().time(), sys, c.history.data(), c.state.data());
+  BodyMassLender lender = shafts.lender(sys);
+  s.exchangeMass(true, sys, lender, c.history.data(), c.state.data());
+  EXPECT_TRUE(lender.changedRigidBodies().empty());  // the shafts held both pieces
+  double nodes = 0.0;
+  for (int f = 0; f < s.fibreCount(); ++f) nodes += s.fibreMass(f);
+  const double m1 = shafts.epiphysisMass(femur) + shafts.epiphysisMass(tibia);
+  EXPECT_NEAR(m0 - m1, nodes, 1e-12);  // the pieces lent the nodes' mass
+  EXPECT_GT(shafts.epiphysisMass(femur), 0.0);
+  EXPECT_LT(shafts.epiphysisMass(femur), m0);
+  EXPECT_DOUBLE_EQ(sys.inertia(femur).mass, shafts.epiphysisMass(femur));  // shadow in step
+  Vec3 P1 = shafts.linear(sys) + s.linearMomentum(c.state.data());
+  Vec3 L1 = shafts.angular(sys) + s.angularMomentum(c.state.data(), Vec3::Zero());
+  EXPECT_GT(s.linearMomentum(c.state.data()).norm(), 1e-4);  // the nodes carry some of it
+  EXPECT_LT((P1 - P0).norm(), 1e-9 * P0.norm());
+  EXPECT_LT((L1 - L0).norm(), 1e-9 * L0.norm());
+  // The pieces' centres of mass moved in them (by 64 and 92 um): the tied nodes stay where they
+  // were, so 1 ns of the shafts' substeps moves no node by more than 1 um (about 10 nm at 7 m/s).
+  for (size_t k = 0; k < shafts.shafts.size(); ++k) {
+    std::vector<double>& y = shafts.slices[k].state;
+    const int n = shafts.shafts[k]->nodeCount();
+    std::vector<double> x0(y.begin(), y.begin() + 3 * n);
+    shafts.shafts[k]->evolveFast(in.sim().time(), in.sim().time() + 1e-9, y.data(),
+                                 shafts.slices[k].history.data(), sys);
+    double moved = 0.0;
+    for (int i = 0; i < 3 * n; ++i) moved = std::max(moved, std::abs(y[i] - x0[i]));
+    EXPECT_LT(moved, 1e-6) << shafts.shafts[k]->name();
+  }
+
+  ScenarioRun out(pedestrianWithFeKnee("start = \"3 ms\"\nend = \"6 ms\""));
+  out.run(5.5e-3);  // inside the window, the knee loaded
+  RigidSystem& sys2 = out.sim().system();
+  const auto& s2 = fibres(out.model());
+  ASSERT_EQ(out.value("right.knee_ligaments.fe.active"), 1.0);
+  ShaftCopies shafts2(out);
+  Slices d = copySlices(out, s2);
+  Vec3 P2 = shafts2.linear(sys2) + s2.linearMomentum(d.state.data());
+  Vec3 L2 = shafts2.angular(sys2) + s2.angularMomentum(d.state.data(), Vec3::Zero());
+  const double lent = shafts2.epiphysisMass(femur) + shafts2.epiphysisMass(tibia);
+  s2.switchOut(out.sim().time(), sys2, d.history.data(), d.state.data());
+  BodyMassLender lender2 = shafts2.lender(sys2);
+  s2.exchangeMass(false, sys2, lender2, d.history.data(), d.state.data());
+  EXPECT_NEAR(shafts2.epiphysisMass(femur) + shafts2.epiphysisMass(tibia), lent + nodes, 1e-12);
+  EXPECT_NEAR(shafts2.epiphysisMass(femur) + shafts2.epiphysisMass(tibia), m0, 1e-12);
+  EXPECT_LT((shafts2.linear(sys2) - P2).norm(), 1e-9 * P2.norm());
+  EXPECT_LT((shafts2.angular(sys2) - L2).norm(), 1e-9 * L2.norm());
+}
+
+TEST(KneeFibres, BothKneeBonesFeLoadedRunKeepsTheEnergyBalance) {
+  // The standing pedestrian struck below the knee with the femur, the tibia and the knee
+  // ligaments FE, all from 1 ms before contact (shafts first, then the fibres borrow from their
+  // epiphyses), the fibres' window closing at 8 ms inside the shafts' (they give the mass back
+  // to the epiphyses the shafts move), run to 10 ms; against the same run with rigid ligaments.
+  ScenarioRun fe(pedestrianWithFeKnee("start = \"contact\"\nlead_time = \"1 ms\"\nend = \"8 ms\""));
+  ScenarioRun rigid(pedestrianWithFeKnee("enabled = false"));
+  fe.run(10e-3);
+  rigid.run(10e-3);
+  EXPECT_EQ(fe.peak("right.knee_ligaments.fe.active").maxValue, 1.0);
+  EXPECT_EQ(fe.value("right.knee_ligaments.fe.active"), 0.0);
+  EXPECT_GT(fe.peak("right.knee_ligaments.fe.substeps").maxValue, 100.0);
+  // The balance within 1 % of the scale, and the fibres' part of it: the error differs from the
+  // run with rigid ligaments by under 0.05 J (measured -0.023 J; leaving out the bodies' energy
+  // change at switch-out alone makes it +0.095 J).
+  const double scale = fe.sim().energyScale(), error = fe.sim().energy().error();
+  EXPECT_LT(std::abs(error), 0.01 * scale);
+  EXPECT_LT(std::abs(error - rigid.sim().energy().error()), 0.05);
+  // The impact and the knee follow the run with rigid ligaments.
+  for (const char* c : {"impactor.force", "right.knee.shear_displacement", "right.MCL.force"})
+    EXPECT_NEAR(fe.extreme(c), rigid.extreme(c), 0.05 * std::abs(rigid.extreme(c))) << c;
+  std::printf(
+      "balance %.4f J of the %.1f J scale (ligaments rigid: %.4f J); impactor %.0f N (%.0f N), "
+      "knee shear %.2f mm (%.2f mm), MCL %.0f N (%.0f N)\n",
+      error, scale, rigid.sim().energy().error(), fe.extreme("impactor.force"),
+      rigid.extreme("impactor.force"), 1e3 * fe.extreme("right.knee.shear_displacement"),
+      1e3 * rigid.extreme("right.knee.shear_displacement"), fe.extreme("right.MCL.force"),
+      rigid.extreme("right.MCL.force"));
 }
 
 // One fibre from the ground to a free 1 kg body moving away from it at `speed` without gravity:

@@ -61,7 +61,6 @@ struct FractureRig {
     spec.inertia = {mp.mass, mp.p_WCom, mp.I_Com};
     // Epiphyses of 1000 kg: the ends are as good as held.
     BodyInertia heavy{1000.0, Vec3::Zero(), 10.0 * Mat3::Identity()};
-    spec.proximalInertia = spec.distalInertia = heavy;
     // The reference positions are world positions: all bodies at the identity pose.
     spec.shaft = shaft = sys.addBody("shaft", spec.inertia, Vec3::Zero(), Mat3::Identity());
     spec.proximal = sys.addBody("proximal", heavy, centroid("proximal"), Mat3::Identity());

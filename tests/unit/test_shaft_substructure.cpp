@@ -78,8 +78,8 @@ TEST(ShaftSubstructure, SwitchInKeepsLinearAndAngularMomentum) {
   ASSERT_GT(before.linear.norm(), 0.5);  // kg m/s: the check means something
   Slices copy = copySlices(run, s);
   s.switchIn(run.sim().time(), run.sim().system(), copy.history.data(), copy.state.data());
-  Vec3 P = s.linearMomentum(copy.state.data());
-  Vec3 L = s.angularMomentum(copy.state.data(), Vec3::Zero());
+  Vec3 P = s.linearMomentum(copy.state.data(), copy.history.data());
+  Vec3 L = s.angularMomentum(copy.state.data(), copy.history.data(), Vec3::Zero());
   EXPECT_LT((P - before.linear).norm(), 1e-9 * before.linear.norm());
   EXPECT_LT((L - before.angular).norm(), 1e-9 * before.angular.norm());
 }
@@ -90,8 +90,8 @@ TEST(ShaftSubstructure, SwitchOutKeepsLinearAndAngularMomentum) {
   const auto& s = substructure(run.model());
   const RigidSystem& sys = run.sim().system();
   Slices copy = copySlices(run, s);
-  Vec3 P = s.linearMomentum(copy.state.data());
-  Vec3 L = s.angularMomentum(copy.state.data(), Vec3::Zero());
+  Vec3 P = s.linearMomentum(copy.state.data(), copy.history.data());
+  Vec3 L = s.angularMomentum(copy.state.data(), copy.history.data(), Vec3::Zero());
   auto states = s.switchOut(run.sim().time(), sys, copy.history.data(), copy.state.data());
   std::vector<BodyInertia> inertia;
   for (int b : s.replacedBodies()) inertia.push_back(sys.inertia(b));
