@@ -386,7 +386,9 @@ void Simulation::switchOut(int i) {
   }
   for (int k : s.releasedFixtures()) {
     dJointEnable(fixtureJoints_[k]);
-    dJointSetFixed(fixtureJoints_[k]);  // glued again where the pieces are now
+    // Glued again where the pieces are now; a rig slider the element held keeps its axis and
+    // the piece its orientation.
+    if (model_.fixtures[k].kind == FixtureSpec::Kind::Glue) dJointSetFixed(fixtureJoints_[k]);
   }
   exchangeMass(i, false);
   std::vector<int> superseded = s.supersededElements();

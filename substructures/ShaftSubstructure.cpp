@@ -30,9 +30,11 @@ struct ShaftSubstructure::Layout {
   static constexpr int kSections = 59;      // 2 per output section: axial force, bending moment
   int tieInertia = 0;                       // 13 per epiphysis: mass, CoM (body frame), I_Com
                                             // (rows): lent mass leaves it (MassLending.h)
-  int tiedLocal = 0;                        // 3 per tied node: from its body's CoM, body axes
-  int fInt = 0, fExt = 0;                   // 3 per node, N
-  int fe = 0;                               // the FE model's history
+  int slider = 0;     // 12: the slider's constraint impulse (force, torque about the piece's CoM)
+                      // summed over this step's kicks, then its mean force and torque over the step
+  int tiedLocal = 0;  // 3 per tied node: from its body's CoM, body axes
+  int fInt = 0, fExt = 0;  // 3 per node, N
+  int fe = 0;              // the FE model's history
   int size = 0;
 };
 
@@ -71,6 +73,7 @@ ShaftSubstructure::ShaftSubstructure(ShaftSubstructureSpec spec)
   LEGSIM_ASSERT(static_cast<int>(spec_.nodeMass.size()) == n, "node mass per node");
   bodies_ = {spec_.shaft, spec_.proximal, spec_.distal};
   fixtures_ = {spec_.upperFixture, spec_.lowerFixture};
+  if (spec_.slider.fixture >= 0) fixtures_.push_back(spec_.slider.fixture);
   const auto& sets = fe.mesh().nodeSets;
   ties_ = {{spec_.proximal, sets.at("proximal")}, {spec_.distal, sets.at("distal")}};
   free_.assign(n, 1);
@@ -98,7 +101,8 @@ ShaftSubstructure::ShaftSubstructure(ShaftSubstructureSpec spec)
 
   Layout& L = *layout_;
   L.tieInertia = Layout::kSections + 2 * std::max(0, spec_.sections.count);
-  L.tiedLocal = L.tieInertia + 13 * kTies;
+  L.slider = L.tieInertia + 13 * kTies;
+  L.tiedLocal = L.slider + 12;
   L.fInt = L.tiedLocal + 3 * tied;
   L.fExt = L.fInt + 3 * n;
   L.fe = L.fExt + 3 * n;
@@ -191,6 +195,7 @@ void ShaftSubstructure::switchIn(double t, const RigidSystem& sys, double* histo
   moveTiedNodes(y, history, x, v);
   history[Layout::kActive] = 1.0;
   std::fill_n(history + Layout::kAccum, 48, 0.0);  // accumulators, tie and epiphysis loads
+  std::fill_n(history + layout_->slider, 12, 0.0);
   history[Layout::kAccumTime] = 0.0;
   // Internal forces of the unstressed mesh at its starting configuration.
   spec_.fe->calcInternalForces(x, v, 0.0, t, history + layout_->fe, history + layout_->fInt);
@@ -316,7 +321,7 @@ void ShaftSubstructure::sumTieReaction(const double* y, double* history) const {
   }
 }
 
-void ShaftSubstructure::kick(double dt, double* y, const double* history) const {
+void ShaftSubstructure::kick(double dt, double* y, double* history) const {
   // Half a substep's impulse on the free nodes and the epiphyses.
   const int n = nodeCount();
   double* v = y + 3 * n;
@@ -334,6 +339,8 @@ void ShaftSubstructure::kick(double dt, double* y, const double* history) const 
     r.v += 0.5 * dt * (vec(tie) + vec(load)) / history[layout_->tieInertia + 13 * k];
     r.L += 0.5 * dt * (vec(tie + 3) + vec(load + 3));
     r.write(part(y, k));
+    if (k == spec_.slider.tie)
+      holdOnSlider(part(y, k), history[layout_->tieInertia + 13 * k], history);
   }
 }
 
@@ -412,9 +419,27 @@ void ShaftSubstructure::evolveFast(double t0, double t1, double* y, double* hist
   history[Layout::kSubsteps] += steps;
 }
 
+void ShaftSubstructure::holdOnSlider(double* piece, double mass, double* history) const {
+  // The slider's constraint impulse: what takes the piece's velocity across the axis and its
+  // angular momentum away after each kick. Positions stay on the line and the orientation fixed,
+  // so the constraint does no work (as ODE's slider, which this stands in for in the window).
+  RigidPart r = RigidPart::read(piece);
+  const Vec3& a = spec_.slider.axis_W;
+  const Vec3 along = a * a.dot(r.v);
+  double* impulse = history + layout_->slider;
+  put(impulse, vec(impulse) + mass * (along - r.v));
+  put(impulse + 3, vec(impulse + 3) - r.L);
+  r.v = along;
+  r.L = Vec3::Zero();
+  r.write(piece);
+}
+
 void ShaftSubstructure::endStep(const double* y, double* history) const {
   // The last step's mean tie reaction, and the outputs of the state at its end.
   double T = history[Layout::kAccumTime];
+  double* slider = history + layout_->slider;
+  if (T > 0.0)
+    for (int j = 0; j < 6; ++j) slider[6 + j] = slider[j] / T, slider[j] = 0.0;
   if (T > 0.0)
     for (int j = 0; j < 12; ++j) history[Layout::kTie + j] = history[Layout::kAccum + j] / T;
   std::fill_n(history + Layout::kAccum, 12, 0.0);
@@ -545,6 +570,15 @@ void ShaftSubstructure::stateDerivative(double, const double* y, const double* h
 
 void ShaftSubstructure::fixtureWrench(int k, const RigidSystem& sys, const double* history,
                                       dJointFeedback& out) const {
+  if (k == 2) {
+    // The rig's slider: its mean constraint force and torque on the held piece (body 1).
+    const double* w = history + layout_->slider + 6;
+    for (int d = 0; d < 3; ++d) {
+      out.f1[d] = w[d], out.t1[d] = w[3 + d];
+      out.f2[d] = 0.0, out.t2[d] = 0.0;
+    }
+    return;
+  }
   // Fixture k joins tie body k (proximal epiphysis for the upper glue, body 1 of that joint;
   // distal epiphysis for the lower glue, body 2) to the shaft.
   const double* w = history + Layout::kTie + 6 * k;

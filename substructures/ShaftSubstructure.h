@@ -49,6 +49,15 @@ struct ShaftSubstructureSpec {
   BodyInertia inertia;           // the free nodes' lumped inertia in the bone frame (= the shaft
                                  // body's, set by addShaftSubstructure)
   Vec3 gravity = Vec3::Zero();   // m/s^2
+  // A rig slider on one epiphysis (the Kajzer rig's femur, held at the hip and free along its
+  // axis): in the window the piece moves along axis_W only and keeps its orientation (the
+  // constraint impulse is taken out after each kick); the ODE joint is released with the glue
+  // joints and reads the constraint's mean reaction. fixture -1: none.
+  struct Slider {
+    int fixture = -1;             // model fixture index
+    int tie = -1;                 // 0 proximal, 1 distal
+    Vec3 axis_W = Vec3::UnitY();  // unit, world
+  } slider;
   // Section loads that replace the rigid-mode ones inside the window (the femur's 16 sections,
   // injury/FemurSections.h: same names, places and conventions); count 0: none.
   ShaftSectionsSpec sections = [] {
@@ -132,7 +141,8 @@ class ShaftSubstructure final : public Substructure {
   void moveTiedNodes(const double* y, const double* history, double* x, double* v,
                      bool positions = true) const;
   void sumTieReaction(const double* y, double* history) const;
-  void kick(double dt, double* y, const double* history) const;
+  void kick(double dt, double* y, double* history) const;
+  void holdOnSlider(double* piece, double mass, double* history) const;
   void drift(double dt, double* y, const double* history) const;
   double storedEnergy(const double* y, const double* history) const;
   // The ring coupling's energy error (docs/fe.md, "After a fracture"): the loads on the shaft

@@ -29,13 +29,23 @@ double freeMass(const FeModel& fe, const std::vector<char>& tied) {
 }  // namespace
 
 void addShaftSubstructure(Model& model, ShaftSubstructureSpec spec, FeModelSpec feSpec) {
-  for (const FixtureSpec& f : model.fixtures) {
+  for (size_t k = 0; k < model.fixtures.size(); ++k) {
+    const FixtureSpec& f = model.fixtures[k];
     if (f.kind == FixtureSpec::Kind::Glue) continue;
-    for (int b : {spec.shaft, spec.proximal, spec.distal})
-      if (f.body == b || f.other == b)
-        throw InputError(spec.name + ": fixture \"" + f.name + "\" holds " + model.bodies[b].name +
-                         ", which moves with the FE substructure in its window; hold the bone "
-                         "elsewhere or leave it rigid");
+    for (int b : {spec.shaft, spec.proximal, spec.distal}) {
+      if (f.body != b && f.other != b) continue;
+      // One rig slider on an epiphysis is held in the FE substeps (the Kajzer rig's femur).
+      if (f.kind == FixtureSpec::Kind::Slider && b != spec.shaft && f.other == kGround &&
+          spec.slider.fixture < 0) {
+        spec.slider.fixture = static_cast<int>(k);
+        spec.slider.tie = b == spec.proximal ? 0 : 1;
+        spec.slider.axis_W = f.axis_W.normalized();
+        continue;
+      }
+      throw InputError(spec.name + ": fixture \"" + f.name + "\" holds " + model.bodies[b].name +
+                       ", which moves with the FE substructure in its window; hold the bone "
+                       "elsewhere (one slider on an epiphysis is allowed) or leave it rigid");
+    }
   }
   BodySpec& shaft = model.bodies.at(spec.shaft);
   // Tied nodes belong to the epiphyses; the free nodes carry the shaft piece's whole mass: the

@@ -146,6 +146,55 @@ TEST(ShaftSubstructure, WindowFromContactOpensBeforeTheImpactorArrives) {
   EXPECT_EQ(run.value("impactor.force"), 0.0);  // not yet in contact
 }
 
+TEST(ShaftSubstructure, RigSliderHoldsItsEpiphysisInTheWindow) {
+  // The Kajzer rig's slider on the femur's proximal piece, the femur shaft FE (8 mm) from 0 to
+  // 5 ms: in the window the shaft holds the piece in its substeps, along the slider's axis only
+  // and without turning; the slider reads the constraint's reaction, and the energy balance
+  // closes within 1.5 % of the scale as with the FE tibia (the constraint does no work). Then
+  // ODE's slider holds the rigid femur again (the bent femur's lateral motion at the knee is
+  // stopped by it in that step: a closing window belongs after the impact).
+  std::string text = embeddedFile("scenarios/kajzer_shear_20kmh.toml");
+  text +=
+      "\n[[substructures]]\nregion = \"right.femur\"\nstart = \"0 ms\"\nend = \"5 ms\"\n"
+      "element_size = \"8 mm\"\n";
+  ScenarioRun fe(loadScenario(text, "kajzer_femur_fe.toml"));
+  const RigidSystem& sys = fe.sim().system();
+  const int prox = sys.findBody("right.femur_prox");
+  Vec3 axis = Vec3::Zero();
+  for (const FixtureSpec& f : fe.model().fixtures)
+    if (f.name == "slider:right.femur_prox") axis = f.axis_W.normalized();
+  ASSERT_NEAR(axis.norm(), 1.0, 1e-12);
+  const Vec3 p0 = sys.p_WB(prox);
+  const Mat3 R0 = sys.R_WB(prox);
+  double across = 0.0, turn = 0.0, along = 0.0;
+  auto track = [&] {
+    Vec3 d = sys.p_WB(prox) - p0;
+    across = std::max(across, (d - axis.dot(d) * axis).norm());
+    along = std::max(along, std::abs(axis.dot(d)));
+    turn = std::max(turn, Eigen::AngleAxisd(sys.R_WB(prox) * R0.transpose()).angle());
+  };
+  while (fe.sim().time() < 5e-3 - 1e-9) {
+    fe.run(fe.sim().time() + 1e-4);
+    ASSERT_EQ(fe.value("right.femur_shaft.fe.active"), 1.0);
+    track();
+  }
+  EXPECT_LT(across, 1e-9);
+  EXPECT_LT(turn, 1e-9);
+  EXPECT_GT(along, 1e-5);  // it slides under the 400 N preload
+  EXPECT_GT(fe.peak("slider:right.femur_prox.reaction_force").maxValue, 50.0);
+  const double error = fe.sim().energy().error(), scale = fe.sim().energyScale();
+  EXPECT_LT(std::abs(error), 0.015 * scale);
+  std::printf(
+      "slid %.3f mm along the axis (across %.1e m, turned %.1e rad); slider %.0f N at 5 ms; "
+      "balance %.3f J of %.1f J\n",
+      1e3 * along, across, turn, fe.value("slider:right.femur_prox.reaction_force"), error, scale);
+  fe.run(5.5e-3);
+  EXPECT_EQ(fe.value("right.femur_shaft.fe.active"), 0.0);
+  across = 0.0;
+  track();
+  EXPECT_LT(across, 1e-6);  // on ODE's slider (its ERP holds it within a micrometre)
+}
+
 TEST(ShaftSubstructure, ScenarioErrorsNameTheKey) {
   std::string base = embeddedFile("scenarios/kajzer_shear_20kmh.toml");
   auto error = [&](const std::string& block) {
@@ -158,8 +207,13 @@ TEST(ShaftSubstructure, ScenarioErrorsNameTheKey) {
   };
   EXPECT_NE(error("region = \"right.fibula\"").find("substructures[0].region"), std::string::npos);
   EXPECT_NE(error("region = \"left.tibia\"").find("of a leg the model has"), std::string::npos);
-  // The Kajzer rig screws the femur: it cannot move with a mesh.
-  EXPECT_NE(error("region = \"right.femur\"").find("holds right.femur"), std::string::npos);
+  // A rig fixture other than one slider on an epiphysis cannot move with a mesh (the Kajzer rig's
+  // slider on the femur's proximal piece can: RigSliderHoldsItsEpiphysisInTheWindow).
+  EXPECT_EQ(error("region = \"right.femur\""), "no error");
+  EXPECT_NE(error("region = \"right.femur\"\n\n[[fixtures]]\nkind = \"pin\"\nbody = "
+                  "\"right.femur_dist\"\n")
+                .find("holds right.femur_dist"),
+            std::string::npos);
   EXPECT_NE(error("region = \"right.tibia\"\nelement_size = \"20 mm\"").find("element_size"),
             std::string::npos);
   EXPECT_NE(error("region = \"right.tibia\"\nstart = \"5 ms\"\nend = \"2 ms\"").find("end"),
