@@ -207,12 +207,13 @@ TEST(KneeFibres, WithAnFeTibiaBothKneeBonesLendTheNodesMass) {
 
 // pedestrian_below_knee_passive_fe (the struck leg's femur and tibia shafts FE from 1 ms before
 // contact, at 0 s), 8 mm meshes for speed, with the knee ligaments as FE chains in `window`.
-std::unique_ptr<Model> pedestrianWithFeKnee(const std::string& window) {
+std::unique_ptr<Model> pedestrianWithFeKnee(const std::string& window,
+                                            std::vector<std::string> overrides = {}) {
   std::string text = embeddedFile("scenarios/pedestrian_below_knee_passive_fe.toml");
   text += "\n[[substructures]]\nregion = \"right.knee_ligaments\"\n" + window + "\n";
-  return loadScenario(
-      text, "pedestrian_fe_knee.toml",
-      {"substructures[0].element_size=\"8 mm\"", "substructures[1].element_size=\"8 mm\""});
+  overrides.push_back("substructures[0].element_size=\"8 mm\"");
+  overrides.push_back("substructures[1].element_size=\"8 mm\"");
+  return loadScenario(text, "pedestrian_fe_knee.toml", overrides);
 }
 
 // The run's two shafts on copies of their slices, with the lender that routes their epiphyses to
@@ -330,18 +331,36 @@ TEST(KneeFibres, BothKneeBonesFeSwitchInAndOutKeepLinearAndAngularMomentum) {
 TEST(KneeFibres, BothKneeBonesFeLoadedRunKeepsTheEnergyBalance) {
   // The standing pedestrian struck below the knee with the femur, the tibia and the knee
   // ligaments FE, all from 1 ms before contact (shafts first, then the fibres borrow from their
-  // epiphyses), the fibres' window closing at 8 ms inside the shafts' (they give the mass back
-  // to the epiphyses the shafts move), run to 10 ms; against the same run with rigid ligaments.
-  ScenarioRun fe(pedestrianWithFeKnee("start = \"contact\"\nlead_time = \"1 ms\"\nend = \"8 ms\""));
-  ScenarioRun rigid(pedestrianWithFeKnee("enabled = false"));
+  // epiphyses); the tibia's window closes at 5 ms (its piece goes back to ODE still short of the
+  // lent mass), the fibres' at 8 ms (they give it back to the femur's piece through its shaft and
+  // to the tibia's through ODE); run to 10 ms, against the same run with rigid ligaments.
+  const std::vector<std::string> tibiaTo5ms = {"substructures[1].end=\"5 ms\""};
+  ScenarioRun fe(pedestrianWithFeKnee("start = \"contact\"\nlead_time = \"1 ms\"\nend = \"8 ms\"",
+                                      tibiaTo5ms));
+  ScenarioRun rigid(pedestrianWithFeKnee("enabled = false", tibiaTo5ms));
   fe.run(10e-3);
   rigid.run(10e-3);
   EXPECT_EQ(fe.peak("right.knee_ligaments.fe.active").maxValue, 1.0);
   EXPECT_EQ(fe.value("right.knee_ligaments.fe.active"), 0.0);
   EXPECT_GT(fe.peak("right.knee_ligaments.fe.substeps").maxValue, 100.0);
+  EXPECT_EQ(fe.value("right.tibia_shaft.fe.active"), 0.0);
+  // Each piece has its own mass again, whoever held it at each switch.
+  const auto& s = fibres(fe.model());
+  const RigidSystem& sys = fe.sim().system();
+  for (int b : s.massBodies()) {
+    double mass = sys.inertia(b).mass;
+    for (const auto& e : fe.model().elements)
+      if (auto* shaft = dynamic_cast<const ShaftSubstructure*>(e.get()); shaft && sys.captured(b))
+        if (shaft->lendsMass(b)) {
+          size_t i = elementIndex(fe.model(), shaft->name());
+          mass = shaft->bodyMotion(b, fe.sim().elementHistory(i), fe.sim().elementState(i))
+                     .inertia.mass;
+        }
+    EXPECT_NEAR(mass, fe.model().bodies[b].inertia.mass, 1e-12) << sys.bodyName(b);
+  }
   // The balance within 1 % of the scale, and the fibres' part of it: the error differs from the
-  // run with rigid ligaments by under 0.05 J (measured -0.023 J; leaving out the bodies' energy
-  // change at switch-out alone makes it +0.095 J).
+  // run with rigid ligaments by under 0.05 J (measured -0.030 J; leaving out the bodies' energy
+  // change at switch-out alone makes it +0.102 J).
   const double scale = fe.sim().energyScale(), error = fe.sim().energy().error();
   EXPECT_LT(std::abs(error), 0.01 * scale);
   EXPECT_LT(std::abs(error - rigid.sim().energy().error()), 0.05);
