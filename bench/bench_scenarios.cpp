@@ -43,12 +43,13 @@ void BM_PedestrianBelowKneeS1(benchmark::State& s) { runCase(s, "pedestrian_belo
 BENCHMARK(BM_PedestrianBelowKneeS1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 // The braking driver's frontal crashes (issue 7): 50 ms of settling and braking, then the 120 ms
-// replay of the pulse and intrusions (set B with compliant tendons, 0.1 ms). Rigid: the four FE
+// replay of the pulse and intrusions (set B with compliant tendons, 0.1 ms). Rigid: the six FE
 // windows switched off. High fidelity (issue 7 item 7, target <= 5 min per core in Release): both
-// femurs and tibias as FE meshes over the 120 ms, one iteration.
+// femurs and tibias as FE meshes and both knees' ligament fibres over the 120 ms, one iteration.
 const std::vector<std::string> kRigidFrontal = {
     "substructures[0].enabled=false", "substructures[1].enabled=false",
-    "substructures[2].enabled=false", "substructures[3].enabled=false"};
+    "substructures[2].enabled=false", "substructures[3].enabled=false",
+    "substructures[4].enabled=false", "substructures[5].enabled=false"};
 void BM_FrontalA0Rigid(benchmark::State& s) {
   runCase(s, "frontal_A0_fwrb_50kmh_passive", kRigidFrontal);
 }

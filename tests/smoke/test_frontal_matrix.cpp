@@ -16,7 +16,7 @@ using legsim::testing::ScenarioRun;
 namespace {
 
 std::vector<std::string> rigidAndShort(std::vector<std::string> overrides) {
-  for (int i = 0; i < 4; ++i)
+  for (int i = 0; i < 6; ++i)  // femurs, tibias, knee ligaments
     overrides.push_back("substructures[" + std::to_string(i) + "].enabled=false");
   overrides.push_back("simulation.end_time=\"70 ms\"");
   return overrides;
