@@ -420,10 +420,13 @@ void readImpactors(const TomlReader& root, Model& m, const LowerLimbShapes& shap
     } else if (shape == "box") {
       Vec3 size = t.vector("size", dim::length);
       if (size.minCoeff() <= 0) t.fail("size", "all three edges must be positive");
-      s = makeBox(name + ".face", index, Vec3::Zero(), Mat3::Identity(), size);
+      // Cardan z, x, y of the box's edges in the world, as a seat box: a knee bolster whose face
+      // is inclined (the lower instrument panel faces rearward and down).
+      const Mat3 R = rotationZXY(t.vector("orientation", dim::angle, Vec3::Zero()));
+      s = makeBox(name + ".face", index, Vec3::Zero(), R, size);
       Vec3 sq = size.cwiseProduct(size);
-      b.inertia.I_Com =
-          (mass / 12 * Vec3(sq.y() + sq.z(), sq.x() + sq.z(), sq.x() + sq.y())).asDiagonal();
+      Mat3 I_S = (mass / 12 * Vec3(sq.y() + sq.z(), sq.x() + sq.z(), sq.x() + sq.y())).asDiagonal();
+      b.inertia.I_Com = R * I_S * R.transpose();
     } else {
       double r = t.quantity("radius", dim::length);
       if (r <= 0) t.fail("radius", "must be positive");

@@ -8,6 +8,7 @@
 #include "input/Embedded.h"
 #include "input/Scenario.h"
 #include "rigid/Fixtures.h"
+#include "rigid/PaddedContact.h"
 
 using namespace legsim;
 
@@ -155,4 +156,44 @@ TEST(ModelBuild, IsolatedKneeHasNoFootOrAnkle) {
     EXPECT_NE(std::string(e.what()).find("unknown body \"right.foot\""), std::string::npos)
         << e.what();
   }
+}
+
+// A box impactor's `orientation` turns its face and its inertia (an inclined knee bolster); other
+// shapes do not take the key.
+TEST(ModelBuild, BoxImpactorOrientationTurnsItsFaceAndInertia) {
+  const std::string box =
+      "impactors[0].shape=\"box\"|impactors[0].size=\"100 300 600 mm\"|"
+      "impactors[0].orientation=\"33 0 0 deg\"";
+  std::string scenario = embeddedFile("scenarios/pedestrian_below_knee_passive.toml");
+  // The shipped impactor is a capsule: replace its shape keys by a box's.
+  for (const char* key : {"radius", "length", "axis"}) {
+    size_t at = scenario.find(std::string("\n") + key + " ");
+    ASSERT_NE(at, std::string::npos) << key;
+    scenario.erase(at + 1, scenario.find('\n', at + 1) - at);
+  }
+  std::vector<std::string> sets;
+  for (size_t a = 0, b; a < box.size(); a = b + 1) {
+    b = box.find('|', a);
+    if (b == std::string::npos) b = box.size();
+    sets.push_back(box.substr(a, b - a));
+  }
+  auto m = loadScenario(scenario, "test.toml", sets);
+  const Mat3 R = rotationZXY(Vec3(33.0 * kDeg, 0, 0));
+  const PaddedContact* pad = nullptr;
+  for (const auto& e : m->elements)
+    if (e->name() == "impactor") pad = dynamic_cast<const PaddedContact*>(e.get());
+  ASSERT_NE(pad, nullptr);
+  EXPECT_LT((pad->face().R_BS - R).norm(), 1e-12);
+  // The occupant-facing -x face looks rearward and 33 deg down.
+  EXPECT_LT((R * Vec3(-1, 0, 0) - Vec3(-std::cos(33 * kDeg), -std::sin(33 * kDeg), 0)).norm(),
+            1e-12);
+  const Mat3 I = m->bodies[m->findBody("impactor")].inertia.I_Com;
+  EXPECT_GT(std::abs(I(0, 1)), 1e-6);  // turned: no longer diagonal in the world
+  EXPECT_NEAR(I.trace(),
+              (m->bodies[m->findBody("impactor")].inertia.mass / 12.0) * 2 *
+                  (0.1 * 0.1 + 0.3 * 0.3 + 0.6 * 0.6),
+              1e-12);
+  EXPECT_THROW(loadScenario(embeddedFile("scenarios/pedestrian_below_knee_passive.toml"),
+                            "test.toml", {"impactors[0].orientation=\"33 0 0 deg\""}),
+               InputError);
 }
