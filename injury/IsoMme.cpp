@@ -30,7 +30,8 @@ const std::map<std::string, Quantity> kLoadCell = {{"axial_force", {"FO", 'Z'}},
 const std::map<std::string, Quantity> kKnee = {{"shear_displacement", {"DS", 'Y'}},
                                                {"shear_ap", {"DS", 'X'}},
                                                {"bending_angle", {"AN", 'X'}},
-                                               {"flexion", {"AN", 'Y'}}};
+                                               {"flexion", {"AN", 'Y'}},
+                                               {"rotation", {"AN", 'Z'}}};
 const std::map<std::string, std::string> kLigaments = {
     {"ACL", "AC"}, {"PCL", "PC"}, {"MCL", "MC"}, {"LCL", "LC"}};
 const std::map<std::string, Quantity> kLigament = {

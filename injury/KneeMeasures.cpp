@@ -19,6 +19,9 @@ KneeKinematics measureKnee(const RigidSystem& sys, const KneeFrames& k) {
   double lateral = k.lateralSign * down_K.z() / down_K.norm();  // a unit vector's component
   m.bending = std::asin(std::clamp(lateral, -1.0, 1.0));        // (clamped for rounding); + valgus
   m.flexion = std::atan2(-down_K.x(), -down_K.y());             // + ankle posterior
+  // The femur's flexion axis in tibia axes; its angle about the tibia's long axis is the rotation.
+  Vec3 e1_T = (R_WK.transpose() * sys.R_WB(k.tibia)).transpose() * Vec3::UnitZ();
+  m.rotation = k.lateralSign * std::atan2(-e1_T.x(), e1_T.z());
   return m;
 }
 
@@ -27,6 +30,7 @@ void KneeProbe::listChannels(std::vector<ChannelSpec>& out) const {
   out.push_back({k_.name + ".shear_ap", "m"});
   out.push_back({k_.name + ".bending_angle", "rad"});
   out.push_back({k_.name + ".flexion", "rad"});
+  out.push_back({k_.name + ".rotation", "rad"});
 }
 
 void KneeProbe::sample(const RigidSystem& sys, const std::vector<dJointFeedback>&,
@@ -36,6 +40,7 @@ void KneeProbe::sample(const RigidSystem& sys, const std::vector<dJointFeedback>
   out[1] = m.shearAP - init_.shearAP;
   out[2] = m.bending - init_.bending;
   out[3] = m.flexion;
+  out[4] = m.rotation - init_.rotation;
 }
 
 void LoadCellProbe::listChannels(std::vector<ChannelSpec>& out) const {

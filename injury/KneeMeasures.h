@@ -7,6 +7,9 @@
 // - bending angle: the Grood-Suntay abduction-adduction angle (the tibia's long axis against the
 //   femur's flexion axis, less 90 deg), minus its initial value; positive in valgus (the distal
 //   tibia deviating laterally). For a straight knee it is the angle in the femur's coronal plane.
+// - rotation: the Grood-Suntay tibial axial rotation (the femur's flexion axis against the tibia's
+//   medial-lateral axis, about the tibia's long axis), minus its initial value; positive internal
+//   (the tibia's anterior turning medially).
 // The knee centre is the origin of the femur_distal / tibia_proximal frames of the Lenhart knee.
 #include "core/Probe.h"
 
@@ -25,6 +28,7 @@ struct KneeKinematics {
   double shearML, shearAP;  // m
   double bending;           // rad
   double flexion;           // rad, + flexion
+  double rotation;          // rad, + internal tibial rotation
 };
 
 // Raw (not zeroed) knee kinematics.

@@ -45,8 +45,8 @@ TEST(IsoMme, CodesOfAShippedScenarioAreSixteenCharactersAndUnique) {
     EXPECT_EQ(code.size(), 16u) << code;
     EXPECT_TRUE(codes.insert(code).second) << "duplicate " << code;
   }
-  // One leg: 4 ligaments x 3, 4 knee measures, 4 load cells x 5, 16 sections x 2; the impactor 2.
-  EXPECT_EQ(mapped, 12 + 4 + 20 + 32 + 2);
+  // One leg: 4 ligaments x 3, 5 knee measures, 4 load cells x 5, 16 sections x 2; the impactor 2.
+  EXPECT_EQ(mapped, 12 + 5 + 20 + 32 + 2);
 }
 
 TEST(IsoMme, WritesChannelFilesWithHeaderAndSamples) {
