@@ -37,8 +37,11 @@ body = "right.foot"
 point = "0 0 0 mm"
 )";
 
-std::string rigFile() {
-  auto path = std::filesystem::temp_directory_path() / "legsim_posed_knee.toml";
+// One file per case: CTest runs the cases in parallel, and a shared file could be read while
+// another case rewrites it (a rare failure under ctest -j2).
+std::string rigFile(int degrees) {
+  auto path = std::filesystem::temp_directory_path() /
+              ("legsim_posed_knee_" + std::to_string(degrees) + ".toml");
   std::ofstream(path) << kRig;
   return path.string();
 }
@@ -49,7 +52,7 @@ TEST_P(PosedKnee, RestsWithPhysiologicalLoads) {
   const int degrees = GetParam();
   char set[64];
   std::snprintf(set, sizeof set, "posture.right.knee_flexion=\"%d deg\"", degrees);
-  ScenarioRun run(rigFile(), {set});
+  ScenarioRun run(rigFile(degrees), {set});
   double contact = 0.0, strain = 0.0, drift = 0.0;
   const int flexion = run.channel("right.knee.flexion");
   auto sample = [&] {
