@@ -34,6 +34,20 @@ Mat3 inertiaWorld(const BodyMotion& b) { return b.R_WB * b.inertia.I_Com * b.R_W
 
 }  // namespace
 
+void writeInertia(double* p, const BodyInertia& in) {
+  p[0] = in.mass;
+  for (int j = 0; j < 3; ++j) p[1 + j] = in.p_BCom[j];
+  for (int j = 0; j < 9; ++j) p[4 + j] = in.I_Com(j / 3, j % 3);
+}
+
+BodyInertia readInertia(const double* p) {
+  BodyInertia in;
+  in.mass = p[0];
+  in.p_BCom = Vec3(p[1], p[2], p[3]);
+  for (int j = 0; j < 9; ++j) in.I_Com(j / 3, j % 3) = p[4 + j];
+  return in;
+}
+
 BodyInertia pointMassInertia(const std::vector<double>& m, const std::vector<Vec3>& q_B) {
   BodyInertia out;
   Vec3 first = Vec3::Zero();

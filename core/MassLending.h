@@ -22,6 +22,12 @@ struct BodyMotion {
   Vec3 w_WB = Vec3::Zero();      // angular velocity, rad/s (W axes)
 };
 
+// A BodyInertia as kInertiaDoubles doubles in an element's history: mass, centre of mass (body
+// frame), I_Com by rows.
+constexpr int kInertiaDoubles = 13;
+void writeInertia(double* p, const BodyInertia& in);
+BodyInertia readInertia(const double* p);
+
 // Point masses m_j (kg) at body-frame points q_B[j] (m) as one inertia: their mass, their centre
 // and their inertia about it (B axes).
 BodyInertia pointMassInertia(const std::vector<double>& m, const std::vector<Vec3>& q_B);

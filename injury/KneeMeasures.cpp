@@ -16,9 +16,9 @@ KneeKinematics measureKnee(const RigidSystem& sys, const KneeFrames& k) {
   // Grood & Suntay 1983 (J Biomech Eng 105:136) abduction-adduction: the angle between the tibia's
   // long axis and the femur's flexion axis, less 90 deg. Unlike a projection on the femur's coronal
   // plane it stays defined at any flexion (the seated knee passes 90 deg in a frontal crash).
-  double lateral = k.lateralSign * down_K.z() / down_K.norm();  // a unit vector's component
-  m.bending = std::asin(std::clamp(lateral, -1.0, 1.0));        // (clamped for rounding); + valgus
-  m.flexion = std::atan2(-down_K.x(), -down_K.y());             // + ankle posterior
+  // down_K is a rotated unit vector: the clamp only absorbs rounding.
+  m.bending = std::asin(std::clamp(k.lateralSign * down_K.z(), -1.0, 1.0));  // + valgus
+  m.flexion = std::atan2(-down_K.x(), -down_K.y());                          // + ankle posterior
   // The femur's flexion axis in tibia axes; its angle about the tibia's long axis is the rotation.
   Vec3 e1_T = (R_WK.transpose() * sys.R_WB(k.tibia)).transpose() * Vec3::UnitZ();
   m.rotation = k.lateralSign * std::atan2(-e1_T.x(), e1_T.z());

@@ -34,7 +34,8 @@ EnergyReport PaddedContact::apply(RigidSystem& sys, double* h, const StepContext
     ContactResponse r = evaluateContact(law_, depth, rate, hp[0]);
     if (r.force > 0.0) {
       Vec3 f = r.force * c.n_W;  // pushes b away from a
-      if (friction_.coefficient > 0.0 && slip.norm() > 0.0) {
+      const double speed = slip.norm();
+      if (friction_.coefficient > 0.0 && speed > 0.0) {
         // Regularised Coulomb friction: c_f |v_t| with c_f = mu F_n / max(|v_t|, v_s), but never
         // more than half the force |v_t| / (h M) that would stop the slip within the step (M: the
         // two points' mobility along the slip), as a backward-Euler step of the contact does;
@@ -43,7 +44,6 @@ EnergyReport PaddedContact::apply(RigidSystem& sys, double* h, const StepContext
         // step once c_f h M > 1 (a seat under kN of belt load) and its booked dissipation runs
         // ahead of the work it does.
         const double muN = friction_.coefficient * r.force;
-        const double speed = slip.norm();
         const Vec3 t = slip / speed;
         const double M = sys.pointMobility(a_.body, c.p_W, t) + sys.pointMobility(b.body, c.p_W, t);
         double cStep = muN / std::max(speed, friction_.slipSpeed);

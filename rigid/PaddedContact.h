@@ -5,8 +5,8 @@
 // applied equal and opposite at that point. Frictionless by default: pads and cartilage slide
 // (cartilage mu ~ 0.01); friction at the foot is in FrictionContact. A seat can add regularised
 // Coulomb friction: a tangential force -c v_t against the slip velocity v_t, c = mu F_n /
-// max(|v_t|, v_s) capped at 1 / (h M) (the force that stops the slip within the step, M the
-// points' mobility), which dissipates c |v_t|^2 >= 0 and lets a body creep at most at
+// max(|v_t|, v_s) capped at 0.5 / (h M) (half the force that stops the slip within the step, M the
+// points' mobility; ADR 0017), which dissipates c |v_t|^2 >= 0 and lets a body creep at most at
 // v_s x (tangential load / mu F_n) instead of sticking.
 #include "core/ForceElement.h"
 #include "rigid/CollisionShape.h"

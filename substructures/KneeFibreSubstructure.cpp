@@ -78,7 +78,7 @@ KneeFibreSubstructure::KneeFibreSubstructure(KneeFibreSpec spec)
   L.ligaments = Layout::kFibres + Layout::kPerFibre * fibreCount();
   L.ties = L.ligaments + 4 * static_cast<int>(spec_.ligaments.size());
   L.inertia = L.ties + 12 * fibreCount();
-  L.fInt = L.inertia + 13 * static_cast<int>(bodies_.size());
+  L.fInt = L.inertia + kInertiaDoubles * static_cast<int>(bodies_.size());
   L.fe = L.fInt + 3 * nodeCount();
   L.size = L.fe + fe_.historySize();
 }

@@ -9,24 +9,6 @@ namespace legsim {
 using knee_fibre::put;
 using knee_fibre::vec;
 
-namespace {
-
-void writeInertia(double* p, const BodyInertia& in) {
-  p[0] = in.mass;
-  put(p + 1, in.p_BCom);
-  for (int k = 0; k < 9; ++k) p[4 + k] = in.I_Com(k / 3, k % 3);
-}
-
-BodyInertia readInertia(const double* p) {
-  BodyInertia in;
-  in.mass = p[0];
-  in.p_BCom = vec(p + 1);
-  for (int k = 0; k < 9; ++k) in.I_Com(k / 3, k % 3) = p[4 + k];
-  return in;
-}
-
-}  // namespace
-
 void KneeFibreSubstructure::takeOver(size_t k, const double* lig, double* history) const {
   for (int f = 0; f < fibreCount(); ++f) {
     if (fibres_[f].ligament != static_cast<int>(k)) continue;
@@ -133,7 +115,7 @@ void KneeFibreSubstructure::exchangeMass(bool in, const RigidSystem& sys, MassLe
   double loss = in ? rigidEnergy(sys, history) - chains : chains;
   for (size_t k = 0; k < bodies_.size(); ++k) {
     const int body = bodies_[k];
-    double* lent = history + layout_->inertia + 13 * k;
+    double* lent = history + layout_->inertia + kInertiaDoubles * k;
     // The interior nodes' shares of mass on this body, their places and momentum.
     std::vector<double> m;
     std::vector<Vec3> q;

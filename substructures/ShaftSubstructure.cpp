@@ -73,7 +73,7 @@ ShaftSubstructure::ShaftSubstructure(ShaftSubstructureSpec spec)
   LEGSIM_ASSERT(static_cast<int>(spec_.nodeMass.size()) == n, "node mass per node");
   bodies_ = {spec_.shaft, spec_.proximal, spec_.distal};
   fixtures_ = {spec_.upperFixture, spec_.lowerFixture};
-  if (spec_.slider.fixture >= 0) fixtures_.push_back(spec_.slider.fixture);
+  if (spec_.slider.fixture >= 0) fixtures_.push_back(spec_.slider.fixture);  // kSliderFixture
   const auto& sets = fe.mesh().nodeSets;
   ties_ = {{spec_.proximal, sets.at("proximal")}, {spec_.distal, sets.at("distal")}};
   free_.assign(n, 1);
@@ -101,7 +101,7 @@ ShaftSubstructure::ShaftSubstructure(ShaftSubstructureSpec spec)
 
   Layout& L = *layout_;
   L.tieInertia = Layout::kSections + 2 * std::max(0, spec_.sections.count);
-  L.slider = L.tieInertia + 13 * kTies;
+  L.slider = L.tieInertia + kInertiaDoubles * kTies;
   L.tiedLocal = L.slider + 12;
   L.fInt = L.tiedLocal + 3 * tied;
   L.fExt = L.fInt + 3 * n;
@@ -112,19 +112,15 @@ ShaftSubstructure::ShaftSubstructure(ShaftSubstructureSpec spec)
 ShaftSubstructure::~ShaftSubstructure() = default;
 
 BodyInertia ShaftSubstructure::tieInertia(const double* history, int k) const {
-  const double* p = history + layout_->tieInertia + 13 * k;
-  BodyInertia in;
-  in.mass = p[0];
-  in.p_BCom = vec(p + 1);
-  for (int j = 0; j < 9; ++j) in.I_Com(j / 3, j % 3) = p[4 + j];
-  return in;
+  return readInertia(history + layout_->tieInertia + kInertiaDoubles * k);
+}
+
+double ShaftSubstructure::tieMass(const double* history, int k) const {
+  return history[layout_->tieInertia + kInertiaDoubles * k];  // the first of readInertia's doubles
 }
 
 void ShaftSubstructure::setTieInertia(double* history, int k, const BodyInertia& in) const {
-  double* p = history + layout_->tieInertia + 13 * k;
-  p[0] = in.mass;
-  put(p + 1, in.p_BCom);
-  for (int j = 0; j < 9; ++j) p[4 + j] = in.I_Com(j / 3, j % 3);
+  writeInertia(history + layout_->tieInertia + kInertiaDoubles * k, in);
 }
 
 double* ShaftSubstructure::part(double* y, int k) const { return y + 6 * nodeCount() + 13 * k; }
@@ -336,11 +332,10 @@ void ShaftSubstructure::kick(double dt, double* y, double* history) const {
     const double* tie = history + Layout::kTieNow + 6 * k;
     const double* load = history + Layout::kEpiLoad + 6 * k;
     RigidPart r = RigidPart::read(part(y, k));
-    r.v += 0.5 * dt * (vec(tie) + vec(load)) / history[layout_->tieInertia + 13 * k];
+    r.v += 0.5 * dt * (vec(tie) + vec(load)) / tieMass(history, k);
     r.L += 0.5 * dt * (vec(tie + 3) + vec(load + 3));
     r.write(part(y, k));
-    if (k == spec_.slider.tie)
-      holdOnSlider(part(y, k), history[layout_->tieInertia + 13 * k], history);
+    if (k == spec_.slider.tie) holdOnSlider(part(y, k), tieMass(history, k), history);
   }
 }
 
@@ -386,7 +381,7 @@ void ShaftSubstructure::evolveFast(double t0, double t1, double* y, double* hist
     for (int k = 0; k < kTies; ++k) {
       int body = ties_[k].body;
       Vec3 c = vec(part(y, k));
-      Vec3 F = history[layout_->tieInertia + 13 * k] * g, T = Vec3::Zero();
+      Vec3 F = tieMass(history, k) * g, T = Vec3::Zero();
       for (const auto& load : sys.forceLog(body)->forces) {
         if (load.couple) {
           T += load.f_W;
@@ -570,7 +565,7 @@ void ShaftSubstructure::stateDerivative(double, const double* y, const double* h
 
 void ShaftSubstructure::fixtureWrench(int k, const RigidSystem& sys, const double* history,
                                       dJointFeedback& out) const {
-  if (k == 2) {
+  if (k == kSliderFixture) {
     // The rig's slider: its mean constraint force and torque on the held piece (body 1).
     const double* w = history + layout_->slider + 6;
     for (int d = 0; d < 3; ++d) {

@@ -125,6 +125,8 @@ class ShaftSubstructure final : public Substructure {
 
  private:
   static constexpr int kTies = 2;  // proximal, distal
+  // Fixture indices in releasedFixtures(): the upper and lower glue, then the rig slider if any.
+  static constexpr int kSliderFixture = 2;
   struct Layout;
   struct Tie {
     int body;
@@ -134,6 +136,7 @@ class ShaftSubstructure final : public Substructure {
   void fitShadow(const double* y, const double* history, RigidBodyState& out) const;
   RigidBodyState epiphysisState(const double* y, const double* history, int k) const;
   BodyInertia tieInertia(const double* history, int k) const;
+  double tieMass(const double* history, int k) const;  // per substep: no BodyInertia copy
   void setTieInertia(double* history, int k, const BodyInertia& in) const;
   int tieOf(int body) const;  // the tie whose body this is, -1 none
   double* part(double* y, int k) const;

@@ -161,9 +161,6 @@ TEST(ModelBuild, IsolatedKneeHasNoFootOrAnkle) {
 // A box impactor's `orientation` turns its face and its inertia (an inclined knee bolster); other
 // shapes do not take the key.
 TEST(ModelBuild, BoxImpactorOrientationTurnsItsFaceAndInertia) {
-  const std::string box =
-      "impactors[0].shape=\"box\"|impactors[0].size=\"100 300 600 mm\"|"
-      "impactors[0].orientation=\"33 0 0 deg\"";
   std::string scenario = embeddedFile("scenarios/pedestrian_below_knee_passive.toml");
   // The shipped impactor is a capsule: replace its shape keys by a box's.
   for (const char* key : {"radius", "length", "axis"}) {
@@ -171,13 +168,9 @@ TEST(ModelBuild, BoxImpactorOrientationTurnsItsFaceAndInertia) {
     ASSERT_NE(at, std::string::npos) << key;
     scenario.erase(at + 1, scenario.find('\n', at + 1) - at);
   }
-  std::vector<std::string> sets;
-  for (size_t a = 0, b; a < box.size(); a = b + 1) {
-    b = box.find('|', a);
-    if (b == std::string::npos) b = box.size();
-    sets.push_back(box.substr(a, b - a));
-  }
-  auto m = loadScenario(scenario, "test.toml", sets);
+  auto m = loadScenario(scenario, "test.toml",
+                        {"impactors[0].shape=\"box\"", "impactors[0].size=\"100 300 600 mm\"",
+                         "impactors[0].orientation=\"33 0 0 deg\""});
   const Mat3 R = rotationZXY(Vec3(33.0 * kDeg, 0, 0));
   const PaddedContact* pad = nullptr;
   for (const auto& e : m->elements)
