@@ -68,6 +68,7 @@ add_library(legsim_lib STATIC
   rigid/LowerLimb.cpp
   rigid/KneePosing.cpp
   rigid/Ligament.cpp
+  rigid/ConeStop.cpp
   rigid/JointCapsule.cpp
   rigid/ArticularBushing.cpp
   rigid/ContactLaw.cpp

@@ -12,6 +12,7 @@
 #include "input/CsvTable.h"
 #include "input/Embedded.h"
 #include "rigid/ArticularBushing.h"
+#include "rigid/ConeStop.h"
 #include "rigid/JointCapsule.h"
 #include "rigid/KneePosing.h"
 #include "rigid/Ligament.h"
@@ -402,17 +403,17 @@ class LegBuilder {
     // limit, 0 deg, 200 N*m/deg over 2 deg, 0.10 N*m*s/deg (parameters.md §3.5; DynamicJumper and
     // ToyLanding also stop the knee near 0 deg). The Lenhart posterior capsule alone gave about 4
     // N*m at 10 deg of hyperextension against some 30 N*m from a standing load. The two stops have
-    // different stiffnesses, so each is its own capsule element. Varus/valgus and rotation are left
-    // to the ligaments. (Cardan z of the tibia in the femur: - flexion, + hyperextension.)
-    CapsuleAxis kneeFlex{-120 * kDeg, kPi, 10 / kDeg, 10 * kDeg, 0.25 / kDeg, 0.0};
-    CapsuleAxis kneeExt{-kPi, 0.0, 200 / kDeg, 2 * kDeg, 0.10 / kDeg, 0.0};
-    CapsuleAxis free{-kPi, kPi, 0.0, 2 * kDeg, 0.0, 0.0};
-    m_.elements.push_back(std::make_unique<JointCapsule>(
-        s_.prefix + "knee.flexion_stop", femur_[2], Mat3::Identity(), tibia_[0], Mat3::Identity(),
-        std::array{kneeFlex, free, free}));
-    m_.elements.push_back(std::make_unique<JointCapsule>(
-        s_.prefix + "knee.extension_stop", femur_[2], Mat3::Identity(), tibia_[0], Mat3::Identity(),
-        std::array{kneeExt, free, free}));
+    // different stiffnesses, so each is its own element. Varus/valgus and rotation are left to the
+    // ligaments. Both act on angles of the tibia's long axis, not on a Cardan angle (ADR 0020): the
+    // flexion stop on its angle to the femur's long axis (the knee flexion in the sagittal plane),
+    // the extension stop on its angle to the femur's posterior axis (90 deg + the flexion there).
+    ConeStopSpec flexionStop{femur_[2], tibia_[0], Vec3::UnitY(), Vec3::UnitY(),
+                             CapsuleAxis{0.0, 120 * kDeg, 10 / kDeg, 10 * kDeg, 0.25 / kDeg, 0.0}};
+    ConeStopSpec extensionStop{femur_[2], tibia_[0], -Vec3::UnitX(), Vec3::UnitY(),
+                               CapsuleAxis{90 * kDeg, kPi, 200 / kDeg, 2 * kDeg, 0.10 / kDeg, 0.0}};
+    m_.elements.push_back(std::make_unique<ConeStop>(s_.prefix + "knee.flexion_stop", flexionStop));
+    m_.elements.push_back(
+        std::make_unique<ConeStop>(s_.prefix + "knee.extension_stop", extensionStop));
     if (!o_.foot) return;  // an isolated knee: no ankle
     m_.elements.push_back(std::make_unique<ArticularBushing>(
         s_.prefix + "ankle.articulation",

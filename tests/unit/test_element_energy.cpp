@@ -26,6 +26,7 @@
 #include "muscles/HillMuscle.h"
 #include "rigid/ArticularBushing.h"
 #include "rigid/Belt.h"
+#include "rigid/ConeStop.h"
 #include "rigid/Fixtures.h"
 #include "rigid/JointCapsule.h"
 #include "rigid/Ligament.h"
@@ -461,6 +462,79 @@ TEST(ElementEnergy, CapsuleCoupledRotationWithMovingParent) {
   };
   EnergyTrace tr = runPrescribed(sys, cap, move, 0.16);
   expectDissipativeCycle(tr);
+}
+
+// --- Cone stop ---
+
+// The knee's two stops as rigid/LowerLimb.cpp builds them: the thigh-calf contact on the angle
+// between the tibia's and the femur's long axes, the hyperextension stop on the angle between the
+// tibia's long axis and the femur's posterior axis.
+ConeStopSpec kneeStop(int parent, int child, bool flexion, double damping) {
+  ConeStopSpec s;
+  s.parent = parent, s.child = child;
+  s.r_P = flexion ? Vec3::UnitY() : Vec3(-1, 0, 0);
+  s.u_C = Vec3::UnitY();
+  s.range.lower = flexion ? 0.0 : 90 * kDeg;
+  s.range.upper = flexion ? 120 * kDeg : kPi;
+  s.range.limitStiffness = flexion ? 10 / kDeg : 200 / kDeg;
+  s.range.transition = flexion ? 10 * kDeg : 2 * kDeg;
+  s.range.limitDamping = damping;
+  return s;
+}
+
+// A knee that flexes past the thigh-calf stop and hyperextends past the extension stop, with 89.9
+// deg of valgus on the way (the Cardan x angle at which the Cardan stops' rate map is singular),
+// the femur rotating too: the balance closes for both stops, damped and not.
+TEST(ElementEnergy, ConeStopsThroughTheCardanSingularity) {
+  for (int damped = 0; damped < 2; ++damped) {
+    for (int flexion = 0; flexion < 2; ++flexion) {
+      SCOPED_TRACE(std::string(damped ? "damped " : "undamped ") +
+                   (flexion ? "flexion" : "extension"));
+      RigidSystem sys(Vec3::Zero());
+      int femur = sys.addBody("femur", offsetBody(), Vec3::Zero(), Mat3::Identity());
+      int tibia = sys.addBody("tibia", offsetBody(), Vec3(0, -0.4, 0), Mat3::Identity());
+      ConeStop stop("stop", kneeStop(femur, tibia, flexion == 1, damped ? 0.1 / kDeg : 0.0));
+      const Vec3 femurAxis = Vec3(1, 2, -1).normalized();
+      auto move = [&](double t) {
+        Smooth a = throughWaypoints({0.0, -140 * kDeg, -60 * kDeg, 12 * kDeg, 0.0}, 0.04, t);
+        Smooth b = throughWaypoints({0.0, 20 * kDeg, 89.9 * kDeg, 30 * kDeg, 0.0}, 0.04, t);
+        Smooth c = throughWaypoints({0.0, 0.3, -0.4, 0.2, 0.0}, 0.04, t);
+        Smooth p = throughWaypoints({0.0, 0.4, 0.1, -0.3, 0.0}, 0.04, t);
+        Vec3 q(a.x, b.x, c.x), qdot(a.rate, b.rate, c.rate);
+        Mat3 R_WP = Eigen::AngleAxisd(p.x, femurAxis).matrix();
+        Vec3 w_P = p.rate * femurAxis;
+        prescribe(sys, femur, Vec3::Zero(), R_WP, Vec3::Zero(), w_P);
+        prescribe(sys, tibia, Vec3(0, -0.4, 0), R_WP * rotationZXY(q), Vec3::Zero(),
+                  w_P + R_WP * cardanZXYRateMatrix(q) * qdot);
+      };
+      EnergyTrace tr = runPrescribed(sys, stop, move, 0.16);
+      expectClosedCycle(tr, damped == 1);
+    }
+  }
+}
+
+// In the sagittal plane the cone stops are the Cardan stops they replace: the same torque.
+TEST(ConeStop, EqualsTheCardanStopInTheSagittalPlane) {
+  for (double flex : {-130.0, -121.0, -60.0, 0.0, 1.0, 5.0}) {
+    RigidSystem sys(Vec3::Zero());
+    int femur = sys.addBody("femur", offsetBody(), Vec3::Zero(), Mat3::Identity());
+    int tibia = sys.addBody("tibia", offsetBody(), Vec3(0, -0.4, 0), Mat3::Identity());
+    sys.setPose(tibia, Vec3(0, -0.4, 0), rotationZXY(Vec3(flex * kDeg, 0, 0)));
+    for (int flexion = 0; flexion < 2; ++flexion) {
+      ConeStopSpec s = kneeStop(femur, tibia, flexion == 1, 0.0);
+      CapsuleAxis cardan = s.range;
+      cardan.lower = flexion ? -120 * kDeg : -kPi;
+      cardan.upper = flexion ? kPi : 0.0;
+      double cardanTorque, e, ramp;
+      capsuleLimit(cardan, flex * kDeg, cardanTorque, e, ramp);
+      dBodySetTorque(sys.odeBody(tibia), 0, 0, 0);
+      std::vector<double> history(1);
+      ConeStop("stop", s).apply(sys, history.data(), StepContext{0.0, 1e-4});
+      const dReal* m = dBodyGetTorque(sys.odeBody(tibia));
+      EXPECT_NEAR(m[2], cardanTorque, 1e-9 * std::max(1.0, std::abs(cardanTorque)))
+          << "flexion " << flex << " deg, " << (flexion ? "flexion" : "extension") << " stop";
+    }
+  }
 }
 
 // --- Articular bushing ---
