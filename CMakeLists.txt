@@ -52,6 +52,7 @@ add_library(legsim_lib STATIC
   core/RigidSystem.cpp
   core/FibrePath.cpp
   core/Channels.cpp
+  core/EvaluationWindow.cpp
   core/Simulation.cpp
   core/MassLending.cpp
   core/ContinuousState.cpp
@@ -100,6 +101,7 @@ add_library(legsim_lib STATIC
   input/VehicleFront.cpp
   input/BrakePedal.cpp
   input/Compartment.cpp
+  input/CriteriaInput.cpp
   input/TimeTableInput.cpp
   input/PadLaw.cpp
   input/Restraint.cpp

@@ -97,7 +97,7 @@ int runScenario(const std::string& scenario, const std::string& outDir,
   status.wallSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   sim.recorder().close();
-  auto criteria = evaluateCriteria(sim.recorder(), {"right.", "left."});
+  auto criteria = evaluateRunCriteria(sim.recorder(), {"right.", "left."});
   writeSummary(sim, status, criteria, outDir + "/summary.json");
   writeReport(outDir, model->references);
   std::string table = summaryTable(sim, status, criteria);
@@ -122,7 +122,8 @@ int runWithStepCheck(const std::string& scenario, const std::string& outDir,
   using namespace legsim;
   const std::string name = scenario.empty() ? kDefaultScenario : scenario;
   if (isComponentTest(name)) throw InputError("--convergence: " + name + " is a component test");
-  const double h = loadScenarioFile(name, overrides)->timeStep;
+  const auto model = loadScenarioFile(name, overrides);
+  const double h = model->timeStep;
   const int code = runScenario(scenario, outDir, overrides, quiet);
   const std::string halfDir = outDir + "/half_step";
   char step[64];
@@ -134,6 +135,7 @@ int runWithStepCheck(const std::string& scenario, const std::string& outDir,
   const auto r = compareStepRuns(outDir, halfDir, tolerance, table);
   std::cout << "\n" << table << "written to " << outDir << "/convergence.json\n";
   std::ofstream(outDir + "/run.log", std::ios::app) << table;
+  writeReport(outDir, model->references);  // again, with each criterion's change at h/2
   if (code != 0) return code;
   if (halfCode != 0) {
     std::cerr << "legsim: the half-step run ended with exit code " << halfCode << "\n";
@@ -171,6 +173,19 @@ int rateCommand(const std::string& channels, const std::string& channel,
   return 0;
 }
 
+// --convergence and --tolerance, shared by `run` and `sweep`.
+struct StepCheckOptions {
+  bool enabled = false;
+  double percent = 5.0;
+  double fraction() const { return enabled ? 0.01 * percent : 0.0; }
+};
+
+void addStepCheckOptions(CLI::App& command, StepCheckOptions& o, const std::string& what) {
+  command.add_flag("--convergence", o.enabled, what);
+  command.add_option("--tolerance", o.percent, "--convergence tolerance, % (default 5)")
+      ->check(CLI::Range(0.001, 100.0));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -186,13 +201,10 @@ int main(int argc, char** argv) {
   run->add_option("--set", overrides,
                   "override a scenario key, e.g. --set impactors[0].speed=\"40 km/h\"");
   run->add_flag("--quiet", quiet, "no progress display");
-  bool convergence = false;
-  double tolerance = 5.0;
-  run->add_flag("--convergence", convergence,
-                "run again at half the time step and report how each output moved "
-                "(exit code 4 when one moved by more than --tolerance)");
-  run->add_option("--tolerance", tolerance, "--convergence tolerance, % (default 5)")
-      ->check(CLI::Range(0.001, 100.0));
+  StepCheckOptions runCheck;
+  addStepCheckOptions(*run, runCheck,
+                      "run again at half the time step and report how each output moved "
+                      "(exit code 4 when one moved by more than --tolerance)");
   auto* list = app.add_subcommand("list", "list the built-in scenarios");
   std::string channels, channel, reference, from, to;
   bool json = false;
@@ -225,6 +237,10 @@ int main(int argc, char** argv) {
   sweep->add_option("--set", overrides, "override a scenario key for every case");
   sweep->add_flag("--mpi", mpi, "share the cases among MPI ranks (a LEGSIM_MPI build, mpirun)");
   sweep->add_flag("--quiet", quiet, "no progress display");
+  StepCheckOptions sweepCheck;
+  addStepCheckOptions(*sweep, sweepCheck,
+                      "rerun every case at half its step and flag the outputs that moved "
+                      "(results.csv step_check columns)");
   std::vector<std::string> mergeDirs;
   auto* merge = app.add_subcommand("merge", "merge the results of sweep shards into --out");
   merge->add_option("dirs", mergeDirs, "sweep output directories")->required();
@@ -253,10 +269,11 @@ int main(int argc, char** argv) {
     if (sweep->parsed()) {
       sweepOptions.shard = legsim::parseShard(shard);
       sweepOptions.quiet = quiet;
-      return legsim::sweepCommand(sweepFile, overrides, sweepOptions, mpi);
+      return legsim::sweepCommand(sweepFile, overrides, sweepOptions, mpi, sweepCheck.fraction());
     }
     if (merge->parsed()) return legsim::mergeCommand(mergeDirs, outDir);
-    if (convergence) return runWithStepCheck(scenario, outDir, overrides, quiet, 0.01 * tolerance);
+    if (runCheck.enabled)
+      return runWithStepCheck(scenario, outDir, overrides, quiet, runCheck.fraction());
     return runScenario(scenario, outDir, overrides, quiet);
   } catch (const legsim::InputError& e) {
     std::cerr << "legsim: input error: " << e.what() << "\n";

@@ -13,6 +13,7 @@ int ChannelRecorder::add(const std::vector<ChannelSpec>& specs) {
     specs_.push_back(s);
     values_.push_back(0.0);
     peaks_.push_back({});
+    runPeaks_.push_back({});
   }
   return first;
 }
@@ -34,17 +35,30 @@ void ChannelRecorder::open(const std::string& path) {
     throw std::runtime_error(path_ + ": write failed: " + std::strerror(errno));
 }
 
+namespace {
+
+void updatePeak(ChannelPeak& p, double v, double t) {
+  if (!p.seen || v > p.maxValue) p.maxValue = v, p.maxTime = t;
+  if (!p.seen || v < p.minValue) p.minValue = v, p.minTime = t;
+  p.seen = true;
+}
+
+}  // namespace
+
 void ChannelRecorder::updatePeaks(double t) {
   for (size_t i = 0; i < values_.size(); ++i) {
-    ChannelPeak& p = peaks_[i];
-    double v = values_[i];
-    if (!p.seen || v > p.maxValue) p.maxValue = v, p.maxTime = t;
-    if (!p.seen || v < p.minValue) p.minValue = v, p.minTime = t;
-    p.seen = true;
+    updatePeak(runPeaks_[i], values_[i], t);
+    if (!windowClosed_) updatePeak(peaks_[i], values_[i], t);
   }
   if (kept_.empty()) return;
   historyTimes_.push_back(t);
   for (int c : kept_) histories_[c].push_back(values_[c]);
+}
+
+void ChannelRecorder::closeWindow(double t) {
+  windowClosed_ = true;
+  windowEnd_ = t;
+  windowSamples_ = historyTimes_.size();
 }
 
 void ChannelRecorder::keepHistory(const std::vector<std::string>& names) {

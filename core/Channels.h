@@ -1,7 +1,7 @@
 #pragma once
 // Output channels: named time histories with their SI unit. Every step refreshes all channel
 // values; the recorder writes a row to channels.csv at the output interval and keeps peaks at every
-// step.
+// step: over the evaluation window (core/EvaluationWindow.h) and over the whole run.
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -29,7 +29,15 @@ class ChannelRecorder {
 
   double* values() { return values_.data(); }
   const std::vector<double>& currentValues() const { return values_; }
+  // Peak within the evaluation window (the whole run until closeWindow), and over the whole run.
   const ChannelPeak& peak(int i) const { return peaks_[i]; }
+  const ChannelPeak& runPeak(int i) const { return runPeaks_[i]; }
+  // After the sample at time t: later samples count for runPeak only, and the kept histories'
+  // samples up to now are the window's (windowSamples).
+  void closeWindow(double t);
+  bool windowClosed() const { return windowClosed_; }
+  double windowEnd() const { return windowEnd_; }  // valid once closed
+  size_t windowSamples() const { return windowClosed_ ? windowSamples_ : historyTimes_.size(); }
 
   // Opens channels.csv and writes the header "time [s],name [unit],...". Throws std::runtime_error.
   void open(const std::string& path);
@@ -48,7 +56,10 @@ class ChannelRecorder {
  private:
   std::vector<ChannelSpec> specs_;
   std::vector<double> values_;
-  std::vector<ChannelPeak> peaks_;
+  std::vector<ChannelPeak> peaks_, runPeaks_;
+  bool windowClosed_ = false;
+  double windowEnd_ = 0.0;
+  size_t windowSamples_ = 0;
   std::vector<int> kept_;                       // channel indices with a history
   std::vector<std::vector<double>> histories_;  // per channel (empty when not kept)
   std::vector<double> historyTimes_;

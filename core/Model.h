@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/EvaluationWindow.h"
 #include "core/ForceElement.h"
 #include "core/Probe.h"
 #include "rigid/Fixtures.h"
@@ -74,6 +75,7 @@ struct Model {
   // geometry); written to run.log and summary.json.
   std::vector<std::string> notes;
   std::vector<ReferenceSpec> references;
+  EvaluationWindowSpec window;  // where the criteria and peaks are read ([criteria], ADR 0021)
 
   int findBody(const std::string& body) const;  // -2 when absent
 };

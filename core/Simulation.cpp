@@ -85,6 +85,7 @@ Simulation::Simulation(const Model& model) : model_(model), sys_(makeInitialSyst
   specs.push_back({"energy.dissipated", "J"});
   specs.push_back({"energy.balance_error", "J"});
   recorder_.add(specs);
+  window_ = std::make_unique<EvaluationWindow>(model_.window, recorder_);
   for (const auto& rule : model_.releases) {
     int c = recorder_.find(rule.channel);
     LEGSIM_ASSERT(c >= 0, "release rule: no channel " + rule.channel);
@@ -300,6 +301,7 @@ void Simulation::step() {
   sampleChannels();
   supersedeChannels();
   recorder_.updatePeaks(time_);
+  if (window_->update(time_, h, recorder_.currentValues())) recorder_.closeWindow(time_);
   applyReleases();
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/ContinuousState.h"
+#include "core/EvaluationWindow.h"
 #include "core/Model.h"
 #include "core/PeakDetector.h"
 
@@ -59,6 +60,8 @@ class Simulation {
            const std::function<void(const Simulation&)>& onStep = {});
 
   std::vector<ElementEvent> events() const;
+  // The evaluation window: closes the recorder's window peaks when it ends (ADR 0021).
+  const EvaluationWindow& window() const { return *window_; }
   // Energy scale of the run, for relative balance errors: largest kinetic energy seen plus the
   // magnitudes of the work terms, J.
   double energyScale() const { return energyScale_; }
@@ -110,6 +113,7 @@ class Simulation {
   std::vector<double> contactForce_;  // total contact force per friction pair in the last step, N
   std::vector<Vec3> v0_, w0_;         // body velocities at the start of the step
   ChannelRecorder recorder_;
+  std::unique_ptr<EvaluationWindow> window_;
   std::vector<int> channelOffset_;  // per element, then per probe
   EnergyBalance energy_;
   EnergyReport lastPowers_;  // element powers at the last closed time of the balance

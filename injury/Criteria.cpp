@@ -1,5 +1,6 @@
 #include "injury/Criteria.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -58,10 +59,10 @@ Signal filtered(const ChannelRecorder& rec, const std::string& name) {
   return {cfcFilter(h, rate, kCfc), true};
 }
 
-// Largest value and its sample index.
-std::pair<double, size_t> peakOf(const std::vector<double>& v, bool smallest = false) {
+// Largest value among the first n samples and its sample index.
+std::pair<double, size_t> peakOf(const std::vector<double>& v, size_t n, bool smallest = false) {
   size_t k = 0;
-  for (size_t i = 1; i < v.size(); ++i)
+  for (size_t i = 1; i < std::min(n, v.size()); ++i)
     if (smallest ? v[i] < v[k] : v[i] > v[k]) k = i;
   return {v[k], k};
 }
@@ -69,10 +70,10 @@ std::pair<double, size_t> peakOf(const std::vector<double>& v, bool smallest = f
 // Resultant bending moment at each shaft section (CFC 600): its peak, and its value when the femur
 // axial force (upper section, either sign) is largest; then the largest peak over the sections.
 void femurBending(const ChannelRecorder& rec, const std::string& leg,
-                  const std::vector<double>& axial, std::vector<Criterion>& out) {
+                  const std::vector<double>& axial, size_t n, std::vector<Criterion>& out) {
   const auto& t = rec.historyTimes();
   size_t kAxial = 0;
-  for (size_t i = 1; i < axial.size(); ++i)
+  for (size_t i = 1; i < std::min(n, axial.size()); ++i)
     if (std::abs(axial[i]) > std::abs(axial[kAxial])) kAxial = i;
   Criterion overall{leg + "femur.bending_moment_peak", -1.0, 0.0, "N*m", 0.0, ""};
   for (int k = 1; k <= kFemurSections; ++k) {
@@ -80,7 +81,7 @@ void femurBending(const ChannelRecorder& rec, const std::string& leg,
     if (rec.find(base + ".bending_moment") < 0) return;
     Signal m = filtered(rec, base + ".bending_moment");
     if (!m.ok) return;
-    auto [peak, i] = peakOf(m.v);
+    auto [peak, i] = peakOf(m.v, n);
     std::string where = "section " + std::to_string(k) + " of " + std::to_string(kFemurSections) +
                         " (upper cut 1 to lower cut " + std::to_string(kFemurSections) + ")";
     out.push_back({base + ".bending_moment_peak", peak, t[i], "N*m", 0.0,
@@ -112,16 +113,18 @@ std::string criteriaNote(const ChannelRecorder& rec) {
 }
 
 std::vector<Criterion> evaluateCriteria(const ChannelRecorder& rec,
-                                        const std::vector<std::string>& legs) {
+                                        const std::vector<std::string>& legs, CriteriaSpan span) {
   std::vector<Criterion> out;
   const auto& t = rec.historyTimes();
+  const bool window = span == CriteriaSpan::Window;
+  const size_t n = window ? rec.windowSamples() : t.size();
   for (const auto& leg : legs) {
     for (const char* section : {"tibia.upper", "tibia.lower"}) {
       std::string base = leg + section;
       Signal m = filtered(rec, base + ".bending_moment"), f = filtered(rec, base + ".axial_force");
       if (!m.ok || !f.ok) continue;
       for (const auto& c : {kTibiaIndexRevised, kTibiaIndexMertz}) {
-        auto [peak, k] = peakOf(tibiaIndex(m.v, f.v, c));
+        auto [peak, k] = peakOf(tibiaIndex(m.v, f.v, c), n);
         out.push_back({base + ".tibia_index_" + c.label, peak, t[k], "1", 1.0,
                        std::string("Tibia Index, CFC 600; ") + c.source});
       }
@@ -130,7 +133,7 @@ std::vector<Criterion> evaluateCriteria(const ChannelRecorder& rec,
     auto peakAbs = [&](const std::string& channel) -> std::pair<double, double> {
       int c = rec.find(channel);
       if (c < 0) return {-1.0, 0.0};
-      const ChannelPeak& p = rec.peak(c);
+      const ChannelPeak& p = window ? rec.peak(c) : rec.runPeak(c);
       return std::abs(p.maxValue) >= std::abs(p.minValue)
                  ? std::make_pair(std::abs(p.maxValue), p.maxTime)
                  : std::make_pair(std::abs(p.minValue), p.minTime);
@@ -176,14 +179,14 @@ std::vector<Criterion> evaluateCriteria(const ChannelRecorder& rec,
     for (const SectionPeak& sp : kSections) {
       Signal m = filtered(rec, leg + sp.section + ".bending_moment");
       if (!m.ok) continue;
-      auto [peak, k] = peakOf(m.v);
+      auto [peak, k] = peakOf(m.v, n);
       out.push_back(
           {leg + sp.section + ".bending_moment_peak", peak, t[k], "N*m", sp.limit, sp.source});
     }
     Signal femur = filtered(rec, leg + "femur.upper.axial_force");
-    if (femur.ok) femurBending(rec, leg, femur.v, out);
+    if (femur.ok) femurBending(rec, leg, femur.v, n, out);
     if (femur.ok) {
-      auto [compression, k] = peakOf(femur.v, true);  // J211: compression is negative
+      auto [compression, k] = peakOf(femur.v, n, true);  // J211: compression is negative
       double kn = std::max(0.0, -compression) / 1000.0;
       out.push_back(
           {leg + "femur.upper.axial_compression", std::max(0.0, -compression), t[k], "N", 10000.0,
@@ -195,6 +198,11 @@ std::vector<Criterion> evaluateCriteria(const ChannelRecorder& rec,
     }
   }
   return out;
+}
+
+RunCriteria evaluateRunCriteria(const ChannelRecorder& rec, const std::vector<std::string>& legs) {
+  return {evaluateCriteria(rec, legs, CriteriaSpan::Window),
+          evaluateCriteria(rec, legs, CriteriaSpan::WholeRun)};
 }
 
 }  // namespace legsim

@@ -50,8 +50,20 @@ std::vector<std::string> criteriaChannels(const std::vector<std::string>& legPre
 // CFC 600 filter (J211: at least ten samples per cycle of the class).
 std::string criteriaNote(const ChannelRecorder& recorder);
 
+// Over the evaluation window (core/EvaluationWindow.h; the signals are filtered whole, their
+// peaks read inside the window), or over the whole run.
+enum class CriteriaSpan { Window, WholeRun };
+
 // Evaluates every criterion for the legs whose channels were kept (CFC 600 at the step rate).
 std::vector<Criterion> evaluateCriteria(const ChannelRecorder& recorder,
-                                        const std::vector<std::string>& legPrefixes);
+                                        const std::vector<std::string>& legPrefixes,
+                                        CriteriaSpan span = CriteriaSpan::Window);
+
+// Both spans of a run, as summary.json reports them.
+struct RunCriteria {
+  std::vector<Criterion> window, wholeRun;
+};
+RunCriteria evaluateRunCriteria(const ChannelRecorder& recorder,
+                                const std::vector<std::string>& legPrefixes);
 
 }  // namespace legsim

@@ -167,6 +167,58 @@ void referencePlots(std::ostream& out, const Table& t, const nlohmann::json& sum
   }
 }
 
+namespace {
+
+// The step-refinement check of `legsim run --convergence` (DIR/convergence.json), when there is
+// one: each output's relative change at half the step, and whether it was flagged.
+std::map<std::string, std::pair<double, bool>> stepChanges(const std::string& dir) {
+  std::map<std::string, std::pair<double, bool>> out;
+  std::ifstream in(dir + "/convergence.json");
+  if (!in) return out;
+  const nlohmann::json c = nlohmann::json::parse(in);
+  for (const auto& o : c["outputs"])
+    out[o["name"].get<std::string>()] = {o.value("relative_change", 0.0), o["flag"].get<bool>()};
+  return out;
+}
+
+// The criteria over the evaluation window, each with its whole-run value and, after a
+// step-refinement check, its change at half the step (flagged beyond the check's tolerance).
+void criteriaTable(std::ostream& out, const nlohmann::json& s, const std::string& dir) {
+  if (s.contains("evaluation_window"))
+    out << "<p>Criteria and peaks over the evaluation window, "
+        << escape(s["evaluation_window"]["description"].get<std::string>())
+        << " (ADR 0021); the whole run's values beside them.</p>\n";
+  std::map<std::string, double> wholeRun;
+  if (s.contains("criteria_whole_run"))
+    for (const auto& c : s["criteria_whole_run"])
+      wholeRun[c["name"].get<std::string>()] = c["value"].get<double>();
+  const auto changes = stepChanges(dir);
+  out << "<h2>Criteria</h2><table><tr><th>criterion</th><th>value</th><th>unit</th><th>at</th>"
+         "<th>limit</th><th>whole run</th>"
+      << (changes.empty() ? "" : "<th>change at h/2</th>") << "<th>source</th></tr>\n";
+  for (const auto& c : s["criteria"]) {
+    const std::string name = c["name"].get<std::string>();
+    out << "<tr><td>" << escape(name) << "</td><td class='n'>" << c["value"].get<double>()
+        << "</td><td>" << escape(c["unit"].get<std::string>()) << "</td><td class='n'>"
+        << c["time_s"].get<double>() * 1e3 << " ms</td><td class='n'>"
+        << c["threshold"].get<double>() << "</td><td class='n'>";
+    if (auto w = wholeRun.find(name); w != wholeRun.end()) out << w->second;
+    out << "</td>";
+    if (!changes.empty()) {
+      auto it = changes.find(name);
+      out << "<td class='n'>";
+      if (it != changes.end())
+        out << (it->second.second ? "<b>MOVED " : "") << 100.0 * it->second.first << " %"
+            << (it->second.second ? "</b>" : "");
+      out << "</td>";
+    }
+    out << "<td>" << escape(c["source"].get<std::string>()) << "</td></tr>\n";
+  }
+  out << "</table>\n";
+}
+
+}  // namespace
+
 void writeReport(const std::string& dir, const std::vector<ReferenceSpec>& references) {
   Table t = readChannels(dir + "/channels.csv");
   std::ifstream js(dir + "/summary.json");
@@ -185,16 +237,7 @@ void writeReport(const std::string& dir, const std::vector<ReferenceSpec>& refer
   out << "<p>" << (status["completed"].get<bool>() ? "completed" : "STOPPED EARLY: ")
       << escape(status.value("message", "")) << "; " << status["steps"].get<long>() << " steps, "
       << status["simulated_time_s"].get<double>() * 1e3 << " ms simulated.</p>\n";
-  out << "<h2>Criteria</h2><table><tr><th>criterion</th><th>value</th><th>unit</th><th>at</th>"
-         "<th>limit</th><th>source</th></tr>\n";
-  for (const auto& c : s["criteria"]) {
-    out << "<tr><td>" << escape(c["name"].get<std::string>()) << "</td><td class='n'>"
-        << c["value"].get<double>() << "</td><td>" << escape(c["unit"].get<std::string>())
-        << "</td><td class='n'>" << c["time_s"].get<double>() * 1e3 << " ms</td><td class='n'>"
-        << c["threshold"].get<double>() << "</td><td>" << escape(c["source"].get<std::string>())
-        << "</td></tr>\n";
-  }
-  out << "</table>\n";
+  criteriaTable(out, s, dir);
   if (s.contains("criteria_note"))
     out << "<p>" << escape(s["criteria_note"].get<std::string>()) << "</p>\n";
   out << "<h2>Ligament failures</h2><ul>\n";

@@ -48,47 +48,60 @@ std::map<std::string, UserOutput> userOutputs(const json& s) {
   return out;
 }
 
-StepCheckResult compareStepRuns(const std::string& outDir, const std::string& halfDir,
-                                double tolerance, std::string& table) {
-  const json a = readSummary(outDir + "/summary.json"), b = readSummary(halfDir + "/summary.json");
-  const auto va = userOutputs(a), vb = userOutputs(b);
-  StepCheckResult r;
-  json rows = json::array();
-  char line[256];
-  std::snprintf(line, sizeof line, "step refinement (h against h/2, tolerance %.1f %%)\n",
-                100 * tolerance);
-  table = line;
+std::vector<OutputChange> compareOutputs(const std::map<std::string, UserOutput>& va,
+                                         const std::map<std::string, UserOutput>& vb,
+                                         double tolerance) {
+  std::vector<OutputChange> out;
+  const double nan = std::nan("");
   for (const auto& [name, x] : va) {
     auto it = vb.find(name);
     if (it == vb.end()) {
-      table += "  " + name + ": only at the shipped step\n";
-      rows.push_back({{"name", name}, {"value_h", x.value}, {"flag", true}});
-      ++r.flagged;
+      out.push_back({name, x.unit, x.value, nan, 0.0, true});
       continue;
     }
     const double y = it->second.value;
     // Relative change against the finer run; outputs near zero are read against the larger one.
     const double scale = std::max(std::abs(y), std::abs(x.value));
     const double change = scale > 0.0 ? (x.value - y) / scale : 0.0;
-    const bool flag = std::abs(change) > tolerance;
-    ++r.compared;
-    r.flagged += flag;
-    rows.push_back({{"name", name},
-                    {"unit", x.unit},
-                    {"value_h", x.value},
-                    {"value_half_h", y},
-                    {"relative_change", change},
-                    {"flag", flag}});
-    std::snprintf(line, sizeof line, "  %-46s %12.5g %12.5g %s %+7.2f %%%s\n", name.c_str(),
-                  x.value, y, x.unit.c_str(), 100 * change, flag ? "  <- moved" : "");
-    table += line;
+    out.push_back({name, x.unit, x.value, y, change, std::abs(change) > tolerance});
   }
   for (const auto& [name, y] : vb)
-    if (!va.count(name)) {
-      table += "  " + name + ": only at the half step\n";
-      rows.push_back({{"name", name}, {"value_half_h", y.value}, {"flag", true}});
-      ++r.flagged;
+    if (!va.count(name)) out.push_back({name, y.unit, nan, y.value, 0.0, true});
+  return out;
+}
+
+StepCheckResult compareStepRuns(const std::string& outDir, const std::string& halfDir,
+                                double tolerance, std::string& table) {
+  const json a = readSummary(outDir + "/summary.json"), b = readSummary(halfDir + "/summary.json");
+  StepCheckResult r;
+  json rows = json::array();
+  char line[256];
+  std::snprintf(line, sizeof line, "step refinement (h against h/2, tolerance %.1f %%)\n",
+                100 * tolerance);
+  table = line;
+  for (const OutputChange& c : compareOutputs(userOutputs(a), userOutputs(b), tolerance)) {
+    r.flagged += c.flag;
+    if (std::isnan(c.valueHalf) || std::isnan(c.valueH)) {
+      const bool shipped = std::isnan(c.valueHalf);
+      table +=
+          "  " + c.name + (shipped ? ": only at the shipped step\n" : ": only at the half step\n");
+      rows.push_back({{"name", c.name},
+                      {shipped ? "value_h" : "value_half_h", shipped ? c.valueH : c.valueHalf},
+                      {"flag", true}});
+      continue;
     }
+    ++r.compared;
+    rows.push_back({{"name", c.name},
+                    {"unit", c.unit},
+                    {"value_h", c.valueH},
+                    {"value_half_h", c.valueHalf},
+                    {"relative_change", c.change},
+                    {"flag", c.flag}});
+    std::snprintf(line, sizeof line, "  %-46s %12.5g %12.5g %s %+7.2f %%%s\n", c.name.c_str(),
+                  c.valueH, c.valueHalf, c.unit.c_str(), 100 * c.change,
+                  c.flag ? "  <- moved" : "");
+    table += line;
+  }
   std::snprintf(line, sizeof line, "  %d of %d outputs moved by more than %.1f %%\n", r.flagged,
                 r.compared, 100 * tolerance);
   table += line;

@@ -6,6 +6,7 @@
 #include <map>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
+#include <vector>
 
 namespace legsim {
 
@@ -18,6 +19,18 @@ struct UserOutput {
 // signed extreme, the peak of every ACL, PCL, MCL and LCL force, and the first ligament failure
 // time ("first ligament failure", s) when a fibre failed.
 std::map<std::string, UserOutput> userOutputs(const nlohmann::json& summary);
+
+// One output of a run at step h against the same at h/2. An output present in one run only is
+// flagged (its missing value is NaN).
+struct OutputChange {
+  std::string name, unit;
+  double valueH = 0.0, valueHalf = 0.0;
+  double change = 0.0;  // (h - h/2) / the larger magnitude of the two
+  bool flag = false;    // |change| > tolerance, or present in one run only
+};
+std::vector<OutputChange> compareOutputs(const std::map<std::string, UserOutput>& h,
+                                         const std::map<std::string, UserOutput>& half,
+                                         double tolerance);
 
 struct StepCheckResult {
   int compared = 0;  // outputs present in both runs

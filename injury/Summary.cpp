@@ -50,10 +50,30 @@ json boneRegions(const ChannelRecorder& rec, std::map<std::string, json>& fractu
   return out;
 }
 
+json criteriaJson(const std::vector<Criterion>& list) {
+  json out = json::array();
+  for (const auto& c : list)
+    out.push_back({{"name", c.name},
+                   {"value", c.value},
+                   {"unit", c.unit},
+                   {"time_s", c.time},
+                   {"threshold", c.threshold},
+                   {"source", c.source}});
+  return out;
+}
+
+json windowJson(const Simulation& sim) {
+  const EvaluationWindow& w = sim.window();
+  return {{"kind", w.kindName()},
+          {"start_s", 0.0},
+          {"end_s", w.closed() ? w.end() : sim.time()},
+          {"description", w.describe(sim.time())}};
+}
+
 }  // namespace
 
 nlohmann::json summaryJson(const Simulation& sim, const RunStatus& status,
-                           const std::vector<Criterion>& criteriaList) {
+                           const RunCriteria& criteriaLists) {
   using nlohmann::json;
   const Model& m = sim.model();
   const ChannelRecorder& rec = sim.recorder();
@@ -65,6 +85,7 @@ nlohmann::json summaryJson(const Simulation& sim, const RunStatus& status,
                  {"simulated_time_s", sim.time()},
                  {"steps", sim.steps()},
                  {"wall_time_s", status.wallSeconds}};
+  j["evaluation_window"] = windowJson(sim);
   json headlines = json::array();
   for (const auto& h : m.headlines) {
     int c = rec.find(h.channel);
@@ -81,11 +102,17 @@ nlohmann::json summaryJson(const Simulation& sim, const RunStatus& status,
   for (int c = 0; c < rec.size(); ++c) {
     const auto& spec = rec.spec(c);
     const auto& p = rec.peak(c);
+    const auto& run = rec.runPeak(c);
     peaks[spec.name] = {{"unit", spec.unit},
                         {"max", p.maxValue},
                         {"max_time_s", p.maxTime},
                         {"min", p.minValue},
-                        {"min_time_s", p.minTime}};
+                        {"min_time_s", p.minTime},
+                        {"whole_run",
+                         {{"max", run.maxValue},
+                          {"max_time_s", run.maxTime},
+                          {"min", run.minValue},
+                          {"min_time_s", run.minTime}}}};
   }
   j["peaks"] = peaks;
   json failures = json::array(), reflexes = json::array(), releases = json::array();
@@ -105,15 +132,8 @@ nlohmann::json summaryJson(const Simulation& sim, const RunStatus& status,
   j["reflexes"] = reflexes;
   j["activation_releases"] = releases;
   j["model_notes"] = sim.model().notes;
-  json criteria = json::array();
-  for (const auto& c : criteriaList)
-    criteria.push_back({{"name", c.name},
-                        {"value", c.value},
-                        {"unit", c.unit},
-                        {"time_s", c.time},
-                        {"threshold", c.threshold},
-                        {"source", c.source}});
-  j["criteria"] = criteria;
+  j["criteria"] = criteriaJson(criteriaLists.window);
+  j["criteria_whole_run"] = criteriaJson(criteriaLists.wholeRun);
   if (std::string note = criteriaNote(sim.recorder()); !note.empty()) j["criteria_note"] = note;
   j["references"] = rateReferences(m, rec);
   const EnergyBalance& e = sim.energy();
@@ -130,8 +150,8 @@ nlohmann::json summaryJson(const Simulation& sim, const RunStatus& status,
   return j;
 }
 
-void writeSummary(const Simulation& sim, const RunStatus& status,
-                  const std::vector<Criterion>& criteria, const std::string& path) {
+void writeSummary(const Simulation& sim, const RunStatus& status, const RunCriteria& criteria,
+                  const std::string& path) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
   out << summaryJson(sim, status, criteria).dump(2) << "\n";
@@ -139,13 +159,15 @@ void writeSummary(const Simulation& sim, const RunStatus& status,
 }
 
 std::string summaryTable(const Simulation& sim, const RunStatus& status,
-                         const std::vector<Criterion>& criteria) {
+                         const RunCriteria& criteriaLists) {
+  const std::vector<Criterion>& criteria = criteriaLists.window;
   const Model& m = sim.model();
   const ChannelRecorder& rec = sim.recorder();
   std::ostringstream os;
   char line[256];
   os << "scenario " << m.name
      << (status.completed ? "" : "  (STOPPED EARLY: " + status.message + ")") << "\n";
+  os << "  peaks and criteria over the window " << sim.window().describe(sim.time()) << "\n";
   for (const auto& h : m.headlines) {
     int c = rec.find(h.channel);
     if (c < 0) continue;

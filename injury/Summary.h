@@ -16,15 +16,17 @@ struct RunStatus {
 };
 
 // The summary of a run (schema legsim.summary/1, docs/summary-format.md). `criteria` come from
-// evaluateCriteria on the run's recorder, evaluated once for every output.
+// evaluateRunCriteria on the run's recorder, evaluated once for every output. Criteria, headline
+// and peaks are those of the evaluation window; the whole run's stand beside them.
 nlohmann::json summaryJson(const Simulation& sim, const RunStatus& status,
-                           const std::vector<Criterion>& criteria);
+                           const RunCriteria& criteria);
 // Writes summaryJson to `path`; throws std::runtime_error naming the file when it cannot be
 // written (also when the write itself fails, a full disk).
-void writeSummary(const Simulation& sim, const RunStatus& status,
-                  const std::vector<Criterion>& criteria, const std::string& path);
-// The headline measures, ligament failures, main criteria and energy balance as a short table.
+void writeSummary(const Simulation& sim, const RunStatus& status, const RunCriteria& criteria,
+                  const std::string& path);
+// The evaluation window, headline measures, ligament failures, main criteria and energy balance
+// as a short table.
 std::string summaryTable(const Simulation& sim, const RunStatus& status,
-                         const std::vector<Criterion>& criteria);
+                         const RunCriteria& criteria);
 
 }  // namespace legsim

@@ -9,6 +9,7 @@
 #include "injury/KneeMeasures.h"
 #include "input/BrakePedal.h"
 #include "input/Compartment.h"
+#include "input/CriteriaInput.h"
 #include "input/Embedded.h"
 #include "input/PadLaw.h"
 #include "input/References.h"
@@ -564,6 +565,7 @@ std::unique_ptr<Model> loadScenario(const std::string& text, const std::string& 
   readBelts(r, *m, shapes);
   readReferences(r, *m);
   readSubstructures(r, *m, shapes);
+  readCriteria(r, *m);
   r.finish();
   for (const char* side : {"right", "left"}) {
     std::string k = std::string(side) + ".knee";

@@ -5,10 +5,13 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <nlohmann/json.hpp>
 
 #include "core/Error.h"
 #include "core/Simulation.h"
 #include "injury/Criteria.h"
+#include "injury/StepRefinement.h"
+#include "injury/Summary.h"
 #include "input/Scenario.h"
 #include "rigid/PaddedContact.h"
 
@@ -37,27 +40,48 @@ const std::vector<std::pair<std::string, std::string>> kCriteria = {
     {"ACL.elongation_peak", "m"},
     {"PCL.elongation_peak", "m"}};
 
-// Channel peaks per leg and ligament: the channel's suffix, the column's suffix, unit.
+// Channel peaks per leg and ligament: the channel's suffix, the column's suffix, unit, and
+// whether the peak time and the whole-run peak get columns. Failed fibres are counted over the
+// whole run (an outcome, not a peak).
 struct LigamentPeak {
   const char *channel, *column, *unit;
+  bool timed;
 };
-const LigamentPeak kLigamentPeaks[] = {{"force", "force_peak", "N"},
-                                       {"max_strain", "strain_peak", "1"},
-                                       {"failed_fibres", "failed_fibres", "1"}};
+const LigamentPeak kLigamentPeaks[] = {{"force", "force_peak", "N", true},
+                                       {"max_strain", "strain_peak", "1", false},
+                                       {"failed_fibres", "failed_fibres", "1", false}};
+
+// With a step check (SweepSpec::stepCheckTolerance), after the summary columns.
+const char* const kStepCheckColumns[] = {"step_check.compared [1]", "step_check.flagged [1]",
+                                         "step_check.largest_change [1]", "step_check.moved"};
 
 // Eroded (fractured) elements of the FE shafts by the end; empty for a bone without a window.
 const char* const kFeShafts[] = {"femur_shaft", "tibia_shaft"};
 
+// A peak's three columns: over the evaluation window, its time, over the whole run (ADR 0021).
+void addTimedColumns(std::vector<std::string>& out, const std::string& name,
+                     const std::string& unit) {
+  out.push_back(name + " [" + unit + "]");
+  out.push_back(name + ".time [s]");
+  out.push_back(name + ".whole_run [" + unit + "]");
+}
+
 std::vector<std::string> makeSummaryColumns() {
   std::vector<std::string> out;
   for (const auto& leg : kLegs) {
-    for (const auto& [name, unit] : kCriteria) out.push_back(leg + name + " [" + unit + "]");
+    for (const auto& [name, unit] : kCriteria) addTimedColumns(out, leg + name, unit);
     for (const char* lig : kLigaments)
-      for (const auto& p : kLigamentPeaks)
-        out.push_back(leg + lig + "." + p.column + " [" + p.unit + "]");
+      for (const auto& p : kLigamentPeaks) {
+        const std::string name = leg + lig + "." + p.column;
+        if (p.timed)
+          addTimedColumns(out, name, p.unit);
+        else
+          out.push_back(name + " [" + p.unit + "]");
+      }
     for (const char* shaft : kFeShafts) out.push_back(leg + shaft + ".fe.eroded_elements [1]");
   }
   out.push_back("impactor.force_peak [N]");
+  out.push_back("evaluation_window.end [s]");
   out.push_back("energy.balance_error [J]");
   out.push_back("simulated_time [s]");
   return out;
@@ -72,21 +96,37 @@ std::string number(double v) {
 // The summary cells ("" for a measure the model does not have, e.g. the left leg).
 std::vector<std::string> summarise(const Simulation& sim) {
   const ChannelRecorder& rec = sim.recorder();
-  std::map<std::string, double> criteria;
-  for (const auto& c : evaluateCriteria(rec, kLegs)) criteria[c.name] = c.value;
+  std::map<std::string, Criterion> window, whole;
+  for (auto& c : evaluateCriteria(rec, kLegs, CriteriaSpan::Window)) window[c.name] = c;
+  for (auto& c : evaluateCriteria(rec, kLegs, CriteriaSpan::WholeRun)) whole[c.name] = c;
   std::vector<std::string> out;
-  auto peakMax = [&](const std::string& channel) {
-    int c = rec.find(channel);
-    out.push_back(c < 0 ? "" : number(rec.peak(c).maxValue));
+  auto cells = [&](bool present, double value, double time, double wholeRun) {
+    out.push_back(present ? number(value) : "");
+    out.push_back(present ? number(time) : "");
+    out.push_back(present ? number(wholeRun) : "");
   };
   for (const auto& leg : kLegs) {
     for (const auto& [name, unit] : kCriteria) {
-      auto it = criteria.find(leg + name);
-      out.push_back(it == criteria.end() ? "" : number(it->second));
+      auto w = window.find(leg + name), r = whole.find(leg + name);
+      const bool present = w != window.end() && r != whole.end();
+      cells(present, present ? w->second.value : 0, present ? w->second.time : 0,
+            present ? r->second.value : 0);
     }
     for (const char* lig : kLigaments)
-      for (const auto& p : kLigamentPeaks) peakMax(leg + lig + "." + p.channel);
-    for (const char* shaft : kFeShafts) peakMax(leg + shaft + ".fe.eroded_elements");
+      for (const auto& p : kLigamentPeaks) {
+        const int c = rec.find(leg + lig + "." + p.channel);
+        if (p.timed)
+          cells(c >= 0, c >= 0 ? rec.peak(c).maxValue : 0, c >= 0 ? rec.peak(c).maxTime : 0,
+                c >= 0 ? rec.runPeak(c).maxValue : 0);
+        else if (std::string(p.channel) == "failed_fibres")
+          out.push_back(c < 0 ? "" : number(rec.runPeak(c).maxValue));
+        else
+          out.push_back(c < 0 ? "" : number(rec.peak(c).maxValue));
+      }
+    for (const char* shaft : kFeShafts) {
+      const int c = rec.find(leg + shaft + ".fe.eroded_elements");
+      out.push_back(c < 0 ? "" : number(rec.runPeak(c).maxValue));
+    }
   }
   // The largest contact force of any impactor (its pad's force channel). An impactor's pad is
   // named after its body; a seat's padded surfaces are not bodies and are left out.
@@ -100,9 +140,54 @@ std::vector<std::string> summarise(const Simulation& sim) {
       impact = std::max(impact, rec.peak(c).maxValue);
   }
   out.push_back(impact < 0 ? "" : number(impact));
+  out.push_back(number(sim.window().closed() ? sim.window().end() : sim.time()));
   out.push_back(number(sim.energy().error()));
   out.push_back(number(sim.time()));
   return out;
+}
+
+// The outputs a user reads (injury/StepRefinement.h), from a finished run.
+std::map<std::string, UserOutput> outputsOf(const Simulation& sim, bool completed) {
+  RunStatus status;
+  status.completed = completed;
+  return userOutputs(summaryJson(sim, status, evaluateRunCriteria(sim.recorder(), kLegs)));
+}
+
+// The case again at half its step, against the run at its own step: how many outputs were
+// compared and flagged, the largest |relative change|, and the flagged names (';'-separated), or
+// why the half-step run gave nothing to compare.
+std::vector<std::string> stepCheck(const SweepSpec& spec, const SweepCase& c, double h,
+                                   const std::map<std::string, UserOutput>& atH) {
+  std::vector<std::string> overrides = spec.overrides(c);
+  char step[64];
+  std::snprintf(step, sizeof step, "simulation.time_step=\"%.9g ms\"", 0.5e3 * h);
+  overrides.push_back(step);
+  std::string note;
+  std::map<std::string, UserOutput> atHalf;
+  try {
+    auto model = loadScenario(spec.baseText, spec.baseFile, overrides);
+    Simulation sim(*model);
+    sim.recorder().keepHistory(criteriaChannels(kLegs));
+    try {
+      sim.run();
+    } catch (const DivergenceError& e) {
+      note = std::string("half-step run: ") + e.what() + "; ";
+    }
+    atHalf = outputsOf(sim, note.empty());
+  } catch (const std::exception& e) {
+    return {"", "", "", std::string("half-step run: ") + e.what()};
+  }
+  int compared = 0, flagged = 0;
+  double largest = 0.0;
+  std::string moved = note;
+  for (const OutputChange& o : compareOutputs(atH, atHalf, spec.stepCheckTolerance)) {
+    compared += !std::isnan(o.valueH) && !std::isnan(o.valueHalf);
+    largest = std::max(largest, std::abs(o.change));
+    if (!o.flag) continue;
+    ++flagged;
+    moved += (moved.empty() || moved.back() == ' ' ? "" : ";") + o.name;
+  }
+  return {std::to_string(compared), std::to_string(flagged), number(largest), moved};
 }
 
 std::string oneLine(std::string s) {
@@ -124,6 +209,8 @@ std::vector<std::string> resultsHeader(const SweepSpec& spec) {
   h.push_back("status");
   h.push_back("message");
   h.insert(h.end(), summaryColumns().begin(), summaryColumns().end());
+  if (spec.stepCheckTolerance > 0.0)
+    h.insert(h.end(), std::begin(kStepCheckColumns), std::end(kStepCheckColumns));
   h.push_back("wall_time [s]");
   return h;
 }
@@ -136,6 +223,7 @@ CaseRow runCase(const SweepSpec& spec, const SweepCase& c) {
   for (const auto& v : c.values) row.fields.push_back(plainValue(v));
   std::string status = "completed", message;
   std::vector<std::string> summary(summaryColumns().size());
+  std::vector<std::string> check(spec.stepCheckTolerance > 0.0 ? std::size(kStepCheckColumns) : 0);
   try {
     auto model = loadScenario(spec.baseText, spec.baseFile, spec.overrides(c));
     Simulation sim(*model);
@@ -146,6 +234,8 @@ CaseRow runCase(const SweepSpec& spec, const SweepCase& c) {
       status = "diverged", message = e.what();  // the measures up to then are kept, as in `run`
     }
     summary = summarise(sim);
+    if (!check.empty())
+      check = stepCheck(spec, c, model->timeStep, outputsOf(sim, status == "completed"));
   } catch (const InputError& e) {
     status = "error", message = std::string("input error: ") + e.what();
   } catch (const std::exception& e) {
@@ -156,6 +246,7 @@ CaseRow runCase(const SweepSpec& spec, const SweepCase& c) {
   row.fields.push_back(status);
   row.fields.push_back(oneLine(message));
   row.fields.insert(row.fields.end(), summary.begin(), summary.end());
+  row.fields.insert(row.fields.end(), check.begin(), check.end());
   row.fields.push_back(
       number(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()));
   return row;

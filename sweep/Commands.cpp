@@ -35,8 +35,9 @@ int report(const SweepSpec& spec, const SweepTally& t, const std::string& outDir
 }  // namespace
 
 int sweepCommand(const std::string& sweepFile, const std::vector<std::string>& overrides,
-                 const SweepOptions& options, bool mpi) {
+                 const SweepOptions& options, bool mpi, double stepCheckTolerance) {
   SweepSpec spec = loadSweep(sweepFile, overrides);
+  spec.stepCheckTolerance = stepCheckTolerance;
   checkBase(spec);
 #ifdef LEGSIM_MPI
   if (mpi) {

@@ -9,8 +9,9 @@
 
 namespace legsim {
 
+// stepCheckTolerance > 0: every case is rerun at half its step (SweepSpec::stepCheckTolerance).
 int sweepCommand(const std::string& sweepFile, const std::vector<std::string>& overrides,
-                 const SweepOptions& options, bool mpi);
+                 const SweepOptions& options, bool mpi, double stepCheckTolerance = 0.0);
 int mergeCommand(const std::vector<std::string>& dirs, const std::string& outDir);
 
 }  // namespace legsim

@@ -25,6 +25,9 @@ struct SweepSpec {
   std::vector<std::string> fixed;  // "key=value" overrides applied to every case, first
   std::vector<std::string> keys;   // the varied keys, in column order
   std::vector<SweepCase> cases;
+  // > 0 (`legsim sweep --convergence`): each case is rerun at half its step and its outputs
+  // compared (injury/StepRefinement.h); results.csv gets the step_check columns. A fraction.
+  double stepCheckTolerance = 0.0;
 
   // The overrides of one case: the fixed ones, then the case's own values.
   std::vector<std::string> overrides(const SweepCase& c) const;

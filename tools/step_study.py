@@ -6,7 +6,7 @@
 
 Each step is one `legsim run --set simulation.time_step="<s> ms"`; the outputs are read from its
 summary.json (criteria, peaks of the ligament forces, the knee channels, the impactor force, the
-first failure time). The table shows each output per step, the differences between successive
+first failure time, the end of the evaluation window), all over the run's evaluation window. The table shows each output per step, the differences between successive
 steps, their ratio (2 for a first-order output when the step halves) and the Richardson estimate
 of the converged value from the last three steps, with the shipped (first) step's error against it.
 """
@@ -55,9 +55,13 @@ def outputs(summary):
     for c in summary.get("criteria", []):
         if c["name"].endswith(("tibia_index_revised", "bending_moment_peak", "axial_compression")):
             out[c["name"]] = (c["value"], c["unit"])
-    times = [e["time_s"] for e in summary.get("ligament_failures", [])]
+    # Failures inside the evaluation window (ADR 0021), and where the window closed.
+    window = summary.get("evaluation_window", {}).get("end_s", float("inf"))
+    times = [e["time_s"] for e in summary.get("ligament_failures", []) if e["time_s"] <= window]
     out["first ligament failure"] = (1000 * min(times) if times else float("nan"), "ms")
     out["failed fibres"] = (float(len(times)), "1")
+    if math.isfinite(window):
+        out["evaluation window end"] = (1000 * window, "ms")
     return out
 
 
@@ -81,7 +85,7 @@ def study(legsim, scenario, steps, overrides, out):
         codes.append(code)
         rows.append(outputs(summary))
     names = sorted(set().union(*rows),
-                   key=lambda n: (n.startswith("first") or n.startswith("failed"), n))
+                   key=lambda n: (n.startswith(("first", "failed", "evaluation")), n))
     return codes, rows, names
 
 

@@ -92,8 +92,9 @@ TEST(SweepCli, ShippedExampleSweepsExpandAndLoad) {
 
 // `legsim run --convergence` (issue 22 item 3): the run, the same at half the step, and the
 // outputs compared. Kajzer bending at 20 km/h converges (docs/convergence.md): exit 0, nothing
-// flagged; the default scenario over its whole 150 ms run flags the knee shear, whose whole-run
-// peak comes after the knee has failed (99.5 ms at 0.1 ms, 71.2 ms at 0.05 ms): exit 4.
+// flagged; so does the default scenario over its impact window (ADR 0021). Read over its whole
+// 150 ms run (criteria.window = "run") it flags the knee shear, whose whole-run peak comes after
+// the knee has failed (99.5 ms at 0.1 ms, 71.2 ms at 0.05 ms): exit 4.
 TEST(RunCli, ConvergenceCheckComparesTheHalfStepRun) {
   auto dir = freshDir("run_convergence");
   const std::string out = (dir / "bending").string(), log = (dir / "log.txt").string();
@@ -106,8 +107,14 @@ TEST(RunCli, ConvergenceCheckComparesTheHalfStepRun) {
   EXPECT_NE(report.find("right.tibia.upper.tibia_index_revised"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(out + "/half_step/summary.json"));
   EXPECT_NE(readFile(out + "/run.log").find("step refinement (h against h/2"), std::string::npos);
-  const std::string folded = (dir / "default").string();
-  EXPECT_EQ(legsimCli("run --convergence --quiet --out " + folded + " > " + log + " 2>&1"), 4);
+  const std::string impact = (dir / "default").string();
+  EXPECT_EQ(legsimCli("run --convergence --quiet --out " + impact + " > " + log + " 2>&1"), 0)
+      << readFile(log);
+  EXPECT_NE(readFile(impact + "/convergence.json").find("\"flagged\": 0"), std::string::npos);
+  const std::string folded = (dir / "whole_run").string();
+  EXPECT_EQ(legsimCli("run --convergence --quiet --set 'criteria.window=\"run\"' --out " + folded +
+                      " > " + log + " 2>&1"),
+            4);
   EXPECT_NE(readFile(log).find("right.knee.shear_displacement"), std::string::npos);
   EXPECT_NE(readFile(log).find("<- moved"), std::string::npos) << readFile(log);
 }

@@ -213,3 +213,43 @@ TEST(SweepRunner, ARowHoldsTheCriteriaAndPeaksOfTheSameRun) {
   EXPECT_EQ(cell("left.tibia.upper.tibia_index_revised [1]"), "");  // no left leg in the model
   EXPECT_EQ(cell("simulated_time [s]"), "0.005");
 }
+
+// `legsim sweep --convergence` (issue 22 item 3): every case rerun at half its step, the outputs
+// compared. The default scenario converges over its impact window; read over the whole run, peaks
+// that come after the knee has failed move (the LCL force, the ACL elongation) and are named.
+TEST(SweepRunner, StepCheckColumnsFlagTheOutputsThatMoved) {
+  SweepSpec s = parseSweep(R"([sweep]
+name = "check"
+base = "pedestrian_below_knee_passive"
+[grid]
+"criteria.window" = ["impact", "run"]
+)",
+                           "check.toml");
+  s.stepCheckTolerance = 0.05;
+  auto header = resultsHeader(s);
+  ASSERT_EQ(header.size(), resultsHeader(parseSweep(shortSweep("[grid]\n\"impactors[0].speed\" = "
+                                                               "[\"40 km/h\"]\n"),
+                                                    "one.toml"))
+                                   .size() +
+                               4);
+  auto column = [&](const std::string& name) {
+    auto it = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(it, header.end()) << name;
+    return it - header.begin();
+  };
+  CaseRow impact = runCase(s, s.cases[0]), run = runCase(s, s.cases[1]);
+  ASSERT_EQ(impact.fields.size(), header.size());
+  EXPECT_GT(std::stoi(impact.fields[column("step_check.compared [1]")]), 40);
+  EXPECT_EQ(impact.fields[column("step_check.flagged [1]")], "0");
+  EXPECT_LE(std::stod(impact.fields[column("step_check.largest_change [1]")]), 0.05);
+  EXPECT_EQ(impact.fields[column("step_check.moved")], "");
+  EXPECT_GE(std::stoi(run.fields[column("step_check.flagged [1]")]), 1);
+  const std::string moved = run.fields[column("step_check.moved")];
+  EXPECT_EQ(std::count(moved.begin(), moved.end(), ';') + 1,
+            std::stoi(run.fields[column("step_check.flagged [1]")]))
+      << moved;
+  EXPECT_NE(moved.find("right."), std::string::npos) << moved;
+  // The impact window closed 10 ms after the first rupture; the whole run's is the run's end.
+  EXPECT_LT(std::stod(impact.fields[column("evaluation_window.end [s]")]), 0.05);
+  EXPECT_NEAR(std::stod(run.fields[column("evaluation_window.end [s]")]), 0.15, 1e-9);
+}

@@ -1,5 +1,6 @@
 // Convergence in the time step of the outputs a user reads (issue 22): each case runs at its
-// shipped step h and at h/2, h/4, h/8 over its impact phase. For every output the test checks
+// shipped step h and at h/2, h/4, h/8, its outputs read over its evaluation window (the default:
+// up to 10 ms after the first ligament rupture, ADR 0021). For every output the test checks
 //  - that it converges: the change from h/4 to h/8 is at most half the change from h to h/2 (the
 //    elements are first order or better, docs/convergence.md), give or take a floor of the
 //    output's resolution (a ligament peak found at one step or the next, an onset time at step
@@ -47,7 +48,7 @@ double resolution(const std::string& unit) {
 // the run's summary over its window.
 Outputs readOutputs(const ScenarioRun& run) {
   Outputs out;
-  const auto criteria = evaluateCriteria(run.sim().recorder(), {"right."});
+  const auto criteria = evaluateRunCriteria(run.sim().recorder(), {"right."});
   for (const auto& [name, o] : userOutputs(summaryJson(run.sim(), RunStatus{}, criteria)))
     out[name] = {o.value, resolution(o.unit)};
   return out;
@@ -55,8 +56,8 @@ Outputs readOutputs(const ScenarioRun& run) {
 
 struct Case {
   const char* scenario;
-  double step;    // shipped step, s
-  double window;  // end of the impact phase read, s
+  double step;       // shipped step, s
+  double end = 0.0;  // a shorter end time for a costly case, s (0: the scenario's own)
 };
 
 void expectConverged(const Case& c) {
@@ -65,8 +66,10 @@ void expectConverged(const Case& c) {
   for (int k = 0; k < 4; ++k) {
     char step[64], end[64];
     std::snprintf(step, sizeof step, "simulation.time_step=\"%.9g ms\"", 1e3 * c.step / (1 << k));
-    std::snprintf(end, sizeof end, "simulation.end_time=\"%.9g ms\"", 1e3 * c.window);
-    ScenarioRun run(c.scenario, {step, end});
+    std::snprintf(end, sizeof end, "simulation.end_time=\"%.9g ms\"", 1e3 * c.end);
+    std::vector<std::string> overrides = {step};
+    if (c.end > 0.0) overrides.push_back(end);
+    ScenarioRun run(c.scenario, overrides);
     run.sim().recorder().keepHistory(criteriaChannels({"right."}));
     run.run();
     runs.push_back(readOutputs(run));
@@ -93,23 +96,24 @@ void expectConverged(const Case& c) {
   }
 }
 
-// The default scenario over Soni 2006's 0-60 ms (the ligament peaks come by 32 ms; after them the
-// failed knee folds, and its later peaks are not a convergence target: ADR 0019).
+// The default scenario over its whole 150 ms run, read over its window (0-22.6 ms: the MCL ruptures
+// at 12.6 ms; after it the failed knee folds, and its later peaks are not read).
 TEST(StepConvergence, DefaultScenarioPedestrianBelowKnee) {
-  expectConverged({"pedestrian_below_knee_passive", 1e-4, 0.06});
+  expectConverged({"pedestrian_below_knee_passive", 1e-4});
 }
 
-TEST(StepConvergence, KajzerShear20kmh) { expectConverged({"kajzer_shear_20kmh", 1e-4, 0.06}); }
+TEST(StepConvergence, KajzerShear20kmh) { expectConverged({"kajzer_shear_20kmh", 1e-4}); }
 
-TEST(StepConvergence, KajzerBending20kmh) { expectConverged({"kajzer_bending_20kmh", 1e-4, 0.08}); }
+TEST(StepConvergence, KajzerBending20kmh) { expectConverged({"kajzer_bending_20kmh", 1e-4}); }
 
 // The 40 muscles in S1 (reflexes on) at their 25 us step.
 TEST(StepConvergence, PedestrianBelowKneeS1) {
-  expectConverged({"pedestrian_below_knee_s1", 25e-6, 0.06});
+  expectConverged({"pedestrian_below_knee_s1", 25e-6});
 }
 
-// The tibia shaft as an FE mesh over the impact (12 ms: the impactor force peaks at 6 ms, the ACL
-// fails from 4.6 ms); the FE substeps are set by the mesh, the rigid step by the scenario.
+// The tibia shaft as an FE mesh, run to 12 ms of its 30 ms for the cost (the impactor force peaks
+// at 6 ms, the ACL fails from 4.6 ms); the FE substeps are set by the mesh, the rigid step by the
+// scenario.
 TEST(StepConvergence, KajzerShear20kmhTibiaFe) {
   expectConverged({"kajzer_shear_20kmh_fe", 1e-4, 0.012});
 }
