@@ -94,6 +94,7 @@ add_library(legsim_lib STATIC
   injury/ReferenceRating.cpp
   injury/IsoMme.cpp
   input/TomlReader.cpp
+  input/InputFile.cpp
   input/ComponentTest.cpp
   input/Scenario.cpp
   input/VehicleFront.cpp

@@ -261,6 +261,9 @@ int main(int argc, char** argv) {
   } catch (const legsim::InputError& e) {
     std::cerr << "legsim: input error: " << e.what() << "\n";
     return 2;
+  } catch (const legsim::DivergenceError& e) {  // at the start, before any output
+    std::cerr << "legsim: " << e.what() << "\n";
+    return 3;
   } catch (const std::exception& e) {
     std::cerr << "legsim: error: " << e.what() << "\n";
     return 1;

@@ -25,6 +25,14 @@ class DivergenceError : public std::runtime_error {
   double time_;
 };
 
+// A NaN or infinite value about to be handed to a dependency (ODE asserts and aborts on a NaN
+// pose, quaternion or inertia). Thrown where it is found, with what and which body; Simulation
+// turns it into a DivergenceError carrying the time.
+class NonFiniteState : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // Builds the standard input-error message: "<file>: <key>: expected <expected>, got <got>".
 inline InputError inputError(const std::string& file, const std::string& key,
                              const std::string& expected, const std::string& got) {

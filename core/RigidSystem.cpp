@@ -56,6 +56,8 @@ RigidSystem::~RigidSystem() {
 namespace {
 void setOdeMass(dBodyID id, const BodyInertia& in, const std::string& name) {
   dMass m;
+  if (!std::isfinite(in.mass) || !in.I_Com.allFinite() || !in.p_BCom.allFinite())
+    throw NonFiniteState("body " + name + ": its mass or inertia is NaN or infinite");
   dMassSetZero(&m);
   // ODE requires the CoM at the body origin: inertia is given about the CoM.
   dMassSetParameters(&m, in.mass, 0, 0, 0, in.I_Com(0, 0), in.I_Com(1, 1), in.I_Com(2, 2),
@@ -141,6 +143,9 @@ Vec3 RigidSystem::pointVelocity(int b, const Vec3& p_BQ) const {
 }
 
 void RigidSystem::setPose(int b, const Vec3& p_WB, const Mat3& R_WB) {
+  // dBodySetRotation orthonormalises and normalises the quaternion, asserting on NaN.
+  if (!p_WB.allFinite() || !R_WB.allFinite())
+    throw NonFiniteState("body " + bodies_[b].name + ": its pose became NaN or infinite");
   dMatrix3 r;
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) r[4 * i + j] = R_WB(i, j);
@@ -152,6 +157,8 @@ void RigidSystem::setPose(int b, const Vec3& p_WB, const Mat3& R_WB) {
 }
 
 void RigidSystem::setVelocity(int b, const Vec3& v, const Vec3& w) {
+  if (!v.allFinite() || !w.allFinite())
+    throw NonFiniteState("body " + bodies_[b].name + ": its velocity became NaN or infinite");
   dBodySetLinearVel(bodies_[b].id, v.x(), v.y(), v.z());
   dBodySetAngularVel(bodies_[b].id, w.x(), w.y(), w.z());
 }

@@ -16,15 +16,61 @@ int Model::findBody(const std::string& body) const {
 
 std::unique_ptr<RigidSystem> makeInitialSystem(const Model& model) {
   auto sys = std::make_unique<RigidSystem>(model.gravity);
-  for (const BodySpec& b : model.bodies) {
-    int i = sys->addBody(b.name, b.inertia, b.p_WB, b.R_WB);
-    sys->setVelocity(i, b.v_WCom, b.w_WB);
-    if (b.kinematic) sys->setKinematic(i, true);
-    if (!b.gravity) sys->setGravity(i, false);
-    if (b.logForces) sys->logAppliedForces(i);
+  try {
+    for (const BodySpec& b : model.bodies) {
+      int i = sys->addBody(b.name, b.inertia, b.p_WB, b.R_WB);
+      sys->setVelocity(i, b.v_WCom, b.w_WB);
+      if (b.kinematic) sys->setKinematic(i, true);
+      if (!b.gravity) sys->setGravity(i, false);
+      if (b.logForces) sys->logAppliedForces(i);
+    }
+  } catch (const NonFiniteState& e) {
+    throw DivergenceError(0.0, std::string(e.what()) + " in the initial state");
   }
   return sys;
 }
+
+namespace {
+
+// Largest force (N) or torque (N*m) handed to ODE on one body: 1e12 [U: eight orders of magnitude
+// above the largest load of the sources (tens of kN), and small enough that one step of any body
+// cannot overflow a double; a larger one is a diverged element, not physics].
+constexpr double kMaxBodyLoad = 1e12;
+
+bool loadOk(const dReal* a) {
+  for (int i = 0; i < 3; ++i)
+    if (!(std::abs(a[i]) <= kMaxBodyLoad)) return false;  // false for NaN
+  return true;
+}
+
+// The first body whose accumulated force or torque is NaN, infinite or beyond kMaxBodyLoad; -1.
+int bodyWithBadLoad(const RigidSystem& sys) {
+  for (int b = 0; b < sys.bodyCount(); ++b)
+    if (!loadOk(dBodyGetForce(sys.odeBody(b))) || !loadOk(dBodyGetTorque(sys.odeBody(b)))) return b;
+  return -1;
+}
+
+void clearBodyLoads(const RigidSystem& sys) {
+  for (int b = 0; b < sys.bodyCount(); ++b) {
+    dBodySetForce(sys.odeBody(b), 0, 0, 0);
+    dBodySetTorque(sys.odeBody(b), 0, 0, 0);
+  }
+}
+
+// Which body's state ODE's step left NaN or infinite, and what of it.
+std::string nonFiniteBody(const RigidSystem& sys) {
+  for (int b = 0; b < sys.bodyCount(); ++b) {
+    const char* what = !sys.comPosition(b).allFinite()       ? "position"
+                       : !sys.R_WB(b).allFinite()            ? "orientation"
+                       : !sys.comVelocity(b).allFinite()     ? "velocity"
+                       : !sys.angularVelocity(b).allFinite() ? "angular velocity"
+                                                             : nullptr;
+    if (what) return "body " + sys.bodyName(b) + ": its " + what + " became NaN or infinite";
+  }
+  return "a body state became NaN or infinite";
+}
+
+}  // namespace
 
 Simulation::Simulation(const Model& model) : model_(model), sys_(makeInitialSystem(model)) {
   // Hard joints (rig fixtures, glue) are stiff: small CFM and ODE's usual ERP of 0.2.
@@ -273,16 +319,49 @@ EnergyReport Simulation::applyElements(std::vector<double>& history) {
       continue;  // the substructure applies its forces and reports its energy
     EnergyReport r =
         model_.elements[i]->apply(*sys_, history.data() + historyOffset_[i], context(i));
+    if (!std::isfinite(r.stored + r.dissipatedState + r.dissipationPower + r.inputPower))
+      throw DivergenceError(time_, "element " + model_.elements[i]->name() +
+                                       ": its energy or power became NaN or infinite");
     sum.stored += r.stored;
     sum.dissipatedState += r.dissipatedState;
     sum.dissipationPower += r.dissipationPower;
     sum.inputPower += r.inputPower;
   }
+  // Before the loads reach ODE (and before the prescribed bodies' are cleared): one pass over the
+  // bodies; only a bad load pays for finding the element behind it.
+  if (int b = bodyWithBadLoad(*sys_); b >= 0) reportBadLoad(b, history);
   sum.inputPower += prescribedBodyPower();
   return sum;
 }
 
+void Simulation::reportBadLoad(int body, std::vector<double> history) {
+  // The elements again on a copy of the history, one at a time from cleared accumulators, at the
+  // same body state: the first after which the body's load is bad produced it.
+  clearBodyLoads(*sys_);
+  std::string culprit = "the force elements together";
+  for (int i : applyOrder_) {
+    int owner = supersededBy_[i];
+    if (owner >= 0 && substructure(owner).isActive(history.data() + historyOffset_[owner]))
+      continue;
+    model_.elements[i]->apply(*sys_, history.data() + historyOffset_[i], context(i));
+    if (bodyWithBadLoad(*sys_) >= 0) {
+      culprit = "element " + model_.elements[i]->name();
+      break;
+    }
+  }
+  throw DivergenceError(time_, culprit + " put a NaN, infinite or larger than 1e12 N (N*m) " +
+                                   "force or torque on body " + sys_->bodyName(body));
+}
+
 void Simulation::step() {
+  try {
+    advance();
+  } catch (const NonFiniteState& e) {  // a pose or velocity set by an element or substructure
+    throw DivergenceError(time_, e.what());
+  }
+}
+
+void Simulation::advance() {
   const double h = model_.timeStep;
   switchSubstructures();
   createContactJoints();
@@ -294,7 +373,7 @@ void Simulation::step() {
   continuous_->advance(time_ + h);  // with the history of this step's force evaluation
   time_ += h;
   ++steps_;
-  if (!sys_->finite()) throw DivergenceError(time_, "a body state became NaN or infinite");
+  if (!sys_->finite()) throw DivergenceError(time_, nonFiniteBody(*sys_));
   accountConstraintWork();
   endSubstructureSteps();
   sampleChannels();

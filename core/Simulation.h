@@ -71,6 +71,10 @@ class Simulation {
   void createContactJoints();
   void sampleChannels();
   EnergyReport applyElements(std::vector<double>& history);
+  // Throws the DivergenceError naming the element that put a bad load on `body` (the elements
+  // re-applied on a copy of the history).
+  [[noreturn]] void reportBadLoad(int body, std::vector<double> history);
+  void advance();  // the body of step()
   void closeEnergyBalance(const EnergyReport& now);
   void accountConstraintWork();
   void applyReleases();

@@ -100,6 +100,13 @@ Unit parseUnit(std::string_view text) {
   return result;
 }
 
+double finiteQuantity(double si, const Dimension& expected) {
+  if (!std::isfinite(si))
+    throw std::invalid_argument("not a finite number: expected " + expected.describe() +
+                                " written as \"<number> <unit>\" with a finite number");
+  return si;
+}
+
 double parseQuantity(std::string_view text, const Dimension& expected) {
   std::string_view s = trim(text);
   double value = 0.0;
@@ -107,6 +114,7 @@ double parseQuantity(std::string_view text, const Dimension& expected) {
   if (ec != std::errc())
     throw std::invalid_argument("expected " + expected.describe() +
                                 " written as \"<number> <unit>\"");
+  finiteQuantity(value, expected);  // from_chars reads "nan" and "inf"
   std::string_view unitText = trim(std::string_view(ptr, s.data() + s.size() - ptr));
   if (unitText.empty()) {
     if (expected == dim::none) return value;
@@ -116,7 +124,7 @@ double parseQuantity(std::string_view text, const Dimension& expected) {
   if (!(u.dimension == expected))
     throw std::invalid_argument("wrong unit '" + std::string(unitText) + "': expected " +
                                 expected.describe());
-  return value * u.toSI;
+  return finiteQuantity(value * u.toSI, expected);  // "1e308 km" overflows
 }
 
 std::string knownUnitSymbols() {

@@ -47,8 +47,12 @@ struct Unit {
 Unit parseUnit(std::string_view text);
 
 // Parses "<number> <unit>" and converts to SI, checking the dimension. Throws std::invalid_argument
-// with a message naming what was expected.
+// with a message naming what was expected, also for NaN, inf and a value that overflows in SI.
 double parseQuantity(std::string_view text, const Dimension& expected);
+
+// Returns `si` if it is finite; else throws std::invalid_argument naming the expected form. Every
+// number read from input passes here, so no range check downstream ever sees NaN or inf.
+double finiteQuantity(double si, const Dimension& expected);
 
 // The unit symbols the parser knows, for error messages and docs.
 std::string knownUnitSymbols();

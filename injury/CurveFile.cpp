@@ -6,17 +6,16 @@
 
 #include "core/Error.h"
 #include "input/CsvTable.h"
+#include "input/InputFile.h"
 
 namespace legsim {
 
 namespace {
 
 CsvTable readTable(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot read");
-  std::stringstream text;
-  text << in.rdbuf();
-  return CsvTable(text.str(), path);
+  const auto text = readInputFile(path, "curve file", kMaxChannelsFileBytes);
+  if (!text) throw InputError(path + ": cannot read: no such file");
+  return CsvTable(*text, path);
 }
 
 struct Column {

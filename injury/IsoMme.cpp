@@ -10,6 +10,7 @@
 
 #include "core/Error.h"
 #include "input/CsvTable.h"
+#include "input/InputFile.h"
 
 namespace legsim {
 
@@ -106,11 +107,10 @@ std::string mmeUnit(const std::string& unit) { return unit == "N*m" ? "Nm" : uni
 }  // namespace
 
 int writeIsoMme(const std::string& path, const std::string& dir, const std::string& test) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot read");
-  std::stringstream text;
-  text << in.rdbuf();
-  CsvTable csv(text.str(), path);
+  checkFileNameComponent(test, "--test");  // the files' stem: <dir>/<test>.mme
+  const auto text = readInputFile(path, "channels file", kMaxChannelsFileBytes);
+  if (!text) throw InputError(path + ": cannot read: no such file");
+  CsvTable csv(*text, path);
   if (csv.rows() < 2 || !csv.hasColumn("time [s]"))
     throw InputError(path + ": expected a channels.csv with a 'time [s]' column and two rows");
   // ISO-MME channels are evenly sampled: keep the rows at the output interval (a last row at the

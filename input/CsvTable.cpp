@@ -1,5 +1,6 @@
 #include "input/CsvTable.h"
 
+#include <cmath>
 #include <sstream>
 
 #include "core/Error.h"
@@ -59,10 +60,10 @@ double CsvTable::number(size_t row, const std::string& column) const {
   try {
     size_t used = 0;
     double v = std::stod(s, &used);
-    if (used == s.size()) return v;
+    if (used == s.size() && std::isfinite(v)) return v;  // stod reads "nan" and "inf"
   } catch (const std::exception&) {
   }
-  fail(row, column, "expected a number, found '" + s + "'");
+  fail(row, column, "expected a finite number, found '" + s + "'");
 }
 
 void CsvTable::fail(size_t row, const std::string& column, const std::string& what) const {

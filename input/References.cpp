@@ -8,16 +8,17 @@
 #include "core/Units.h"
 #include "injury/CurveFile.h"
 #include "input/Embedded.h"
+#include "input/InputFile.h"
 
 namespace legsim {
 
 std::string scenarioDataText(const TomlReader& t, const std::string& key, const std::string& name) {
   std::filesystem::path p(name);
   if (p.is_relative()) p = std::filesystem::path(t.file()).parent_path() / p;
-  if (std::ifstream in(p); in) {
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
+  try {
+    if (auto text = readInputFile(p.string(), "data file")) return *text;
+  } catch (const InputError& e) {
+    t.fail(key, e.what());
   }
   for (const auto& f : embeddedFiles())
     if (name == f.path) return f.text;

@@ -1,6 +1,7 @@
 #include "input/Scenario.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "input/BrakePedal.h"
 #include "input/Compartment.h"
 #include "input/Embedded.h"
+#include "input/InputFile.h"
 #include "input/PadLaw.h"
 #include "input/References.h"
 #include "input/Restraint.h"
@@ -167,10 +169,21 @@ void readSimulation(const TomlReader& s, Model& m) {
   m.outputInterval = s.quantity("output_interval", dim::time, 10 * m.timeStep);
   m.gravity = s.vector("gravity", dim::acceleration, Vec3(0, -9.81, 0));
   m.energyTolerance = s.number("energy_tolerance", 0.25);
-  if (m.energyTolerance <= 0) s.fail("energy_tolerance", "must be positive, e.g. 0.25");
-  if (m.endTime <= 0) s.fail("end_time", "must be positive");
+  // The balance error allowed, as a fraction of the energy scale: above 10 [U: 40 times the
+  // default] the check is switched off in effect.
+  if (m.energyTolerance <= 0 || m.energyTolerance > 10)
+    s.fail("energy_tolerance", "must be positive and at most 10 (a fraction of the energy scale), e.g. 0.25");
+  // 10 s [U: the shipped scenarios run 30-600 ms; an impact is over well within a second, and a
+  // longer run is most likely a unit slip (s for ms) that would run for hours].
+  if (m.endTime <= 0 || m.endTime > 10.0)
+    s.fail("end_time", "expected a time in (0, 10 s], e.g. \"150 ms\"");
   if (m.timeStep <= 0 || m.timeStep > m.endTime)
     s.fail("time_step", "must be positive and below end_time");
+  // 10 million steps [U: about three hours of a rigid run at ~1 ms a step; the shipped runs take
+  // at most 24 000 steps]: beyond it a run looks like a hang.
+  if (m.endTime / m.timeStep > 1e7)
+    s.fail("time_step", "expected at most 10 million steps (end_time / time_step), got " +
+                            std::to_string(std::lround(m.endTime / m.timeStep)));
   if (m.outputInterval < m.timeStep) s.fail("output_interval", "must be at least the time step");
   m.fieldOutputInterval = s.quantity("field_output_interval", dim::time, 1e-3);
   if (m.fieldOutputInterval < m.timeStep)
@@ -387,11 +400,55 @@ Vec3 aimPoint(const TomlReader& t, const Model& m, const LowerLimbShapes& shapes
   return b.p_WB + b.R_WB * (p_B + t.vector("aim_point", dim::length, Vec3::Zero()));
 }
 
+// An impactor that moves more than this per step passes through the leg between two force
+// evaluations: 10 mm [U: about a quarter of the thinnest flesh radius of the 50th-percentile leg,
+// 37 mm at the ankle (rigid/LowerLimb.cpp, addShapes); the pad's penalty force builds over several
+// steps of penetration]. At the default 0.1 ms step it allows 100 m/s.
+constexpr double kMaxTravelPerStep = 10e-3;  // m
+// 100 m/s [U: 360 km/h, beyond any vehicle-pedestrian or occupant impact; the sources run
+// 20-64 km/h].
+constexpr double kMaxImpactSpeed = 100.0;  // m/s
+
+void checkImpactSpeed(const TomlReader& t, double speed, double timeStep) {
+  if (speed < 0) t.fail("speed", "must be >= 0 (the direction gives the sense)");
+  if (speed > kMaxImpactSpeed) t.fail("speed", "expected at most 100 m/s (360 km/h)");
+  if (speed * timeStep > kMaxTravelPerStep)
+    t.fail("speed", "the impactor would move " + std::to_string(speed * timeStep * 1e3) +
+                        " mm per step (speed x time_step); at most 10 mm, a quarter of "
+                        "the thinnest flesh radius, or it passes through the leg between force "
+                        "evaluations: lower the speed or the time step");
+}
+
+// Refuses an impactor whose straight path, the line through its aim point along its direction,
+// passes by every flesh surface of the leg: it would run to the end hitting nothing (0 N).
+// Bounding spheres and the whole line, so that no path that could touch the leg is refused.
+void checkPathHitsLeg(const TomlReader& t, const Model& m, const LowerLimbShapes& shapes,
+                      const CollisionShape& face, const Vec3& aim, const Vec3& dir) {
+  double nearest = 1e300;
+  std::string nearestName;
+  for (const auto& f : shapes.flesh) {
+    const BodySpec& b = m.bodies[f.body];
+    const Vec3 c = b.p_WB + b.R_WB * f.p_BS - aim;
+    const double miss = (c - c.dot(dir) * dir).norm() - f.boundingRadius - face.boundingRadius;
+    if (miss <= 0) return;
+    if (miss < nearest) nearest = miss, nearestName = f.name;
+  }
+  if (shapes.flesh.empty()) return;
+  const std::string key = t.has("aim_point")      ? "aim_point"
+                          : t.has("aim_landmark") ? "aim_landmark"
+                                                  : "aim_body";
+  t.fail(key, "the impactor's path misses the leg by " + std::to_string(nearest * 1e3) +
+                  " mm (nearest: \"" + nearestName +
+                  "\"): expected an aim point on the leg (an aim_point offset of a few cm)");
+}
+
 void readImpactors(const TomlReader& root, Model& m, const LowerLimbShapes& shapes) {
   for (const auto& t : root.arrayOfTables("impactors")) {
     std::string name = t.string("name", "impactor");
     double mass = t.quantity("mass", dim::mass);
-    if (mass <= 0) t.fail("mass", "must be positive, e.g. \"6.25 kg\"");
+    // 10 t [U: ten times a car's mass; legform impactors weigh 6.25-13.4 kg (EEVC WG17, TRL)].
+    if (mass <= 0 || mass > 1e4)
+      t.fail("mass", "must be positive and at most 10 t, e.g. \"6.25 kg\"");
     std::string shape = t.choice("shape", {"capsule", "box", "sphere"}, "capsule");
     Vec3 dir = t.vector("direction", dim::none);
     if (dir.norm() < 1e-9) t.fail("direction", "must not be zero");
@@ -402,7 +459,7 @@ void readImpactors(const TomlReader& root, Model& m, const LowerLimbShapes& shap
     if (intrudes && t.has("speed"))
       t.fail("speed", "an impactor with an intrusion table moves by that table: leave out speed");
     double speed = intrudes ? 0.0 : t.quantity("speed", dim::velocity);
-    if (speed < 0) t.fail("speed", "must be >= 0 (the direction gives the sense)");
+    checkImpactSpeed(t, speed, m.timeStep);
     BodySpec b;
     b.name = name;
     b.inertia.mass = mass;
@@ -446,6 +503,7 @@ void readImpactors(const TomlReader& root, Model& m, const LowerLimbShapes& shap
     // gravity would drop a free one 11 cm down the leg. Set gravity = true for a free-flight body.
     b.gravity = t.boolean("gravity", false);
     Vec3 aim = aimPoint(t, m, shapes);
+    if (speed > 0 || intrudes) checkPathHitsLeg(t, m, shapes, s, aim, dir);
     double gap = t.quantity("gap", dim::length, 1e-3);
     if (gap < 0) t.fail("gap", "must be >= 0");
     ContactLaw law = readPadLaw(t.table("pad"));
@@ -507,6 +565,10 @@ void readMuscles(const TomlReader& t, Model& m, const LowerLimbShapes& shapes) {
       p.fail("excitation", "needs one value per time");
     for (size_t i = 1; i < prof.time.size(); ++i)
       if (prof.time[i] <= prof.time[i - 1]) p.fail("time", "times must increase");
+    // A profile that starts after the run misses it; one that runs past its end is only cut off
+    // (a run shortened with --set keeps its scenario's profiles).
+    if (prof.time.front() < 0 || prof.time.front() >= m.endTime)
+      p.fail("time", "expected a first time in [0, end_time) (simulation.end_time)");
     for (double u : prof.excitation)
       if (u < 0 || u > 1) p.fail("excitation", "excitations are between 0 and 1");
     if (o.profiles.count(muscle)) p.fail("muscle", "\"" + muscle + "\" has two profiles");
@@ -581,13 +643,12 @@ namespace {
 
 // The text of a scenario file on disk or of a built-in scenario; `file` names it.
 std::string scenarioText(const std::string& pathOrName, std::string& file) {
-  std::ifstream in(pathOrName);
-  if (in && !std::filesystem::is_directory(pathOrName)) {  // an output directory of that name
-    std::stringstream ss;
-    ss << in.rdbuf();
-    file = pathOrName;
-    return ss.str();
-  }
+  // A directory of that name (an output folder) is not the scenario: a built-in name is.
+  if (!std::filesystem::is_directory(pathOrName))
+    if (auto text = readInputFile(pathOrName, "scenario file")) {
+      file = pathOrName;
+      return *text;
+    }
   for (const auto& s : builtinScenarios())
     if (s.name == pathOrName) {
       file = s.path;

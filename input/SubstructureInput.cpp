@@ -51,7 +51,8 @@ HexMesh boneFrameMesh(ShaftProfile profile, const Vec3& distalJoint, const Shaft
 double windowStart(const TomlReader& t, const Model& m) {
   if (!t.has("start") || t.string("start") != "contact") {
     double start = t.quantity("start", dim::time, 0.0);
-    if (start < 0) t.fail("start", "expected a time >= 0 or \"contact\"");
+    if (start < 0 || start >= m.endTime)
+      t.fail("start", "expected a time in [0, end_time) (simulation.end_time) or \"contact\"");
     return start;
   }
   if (m.contactOnsets.empty())
@@ -59,7 +60,18 @@ double windowStart(const TomlReader& t, const Model& m) {
   double lead = t.quantity("lead_time", dim::time, 1e-3);
   if (lead < 0) t.fail("lead_time", "expected a time >= 0");
   double onset = *std::min_element(m.contactOnsets.begin(), m.contactOnsets.end());
-  return std::max(0.0, onset - lead);
+  const double start = std::max(0.0, onset - lead);
+  if (start >= m.endTime)
+    t.fail("start", "the first contact (less lead_time) comes after simulation.end_time");
+  return start;
+}
+
+// The window's end: a time after its start; none, or one after the run's end: to the end of the
+// run (a shortened run, --set simulation.end_time, keeps its scenario's windows).
+double windowEnd(const TomlReader& t, double start) {
+  const double end = t.quantity("end", dim::time, 1e300);
+  if (end <= start) t.fail("end", "expected a time after start");
+  return end;
 }
 
 // Cross-sections of the knee ligaments (m^2), shared equally by their Lenhart fibres; they set
@@ -78,11 +90,8 @@ void readKneeFibres(const TomlReader& t, Model& m, const LegFrames& leg) {
   KneeFibreSpec spec;
   spec.name = leg.prefix + "knee_ligaments.fe";
   spec.start = windowStart(t, m);
-  spec.end = t.quantity("end", dim::time, 1e300);
-  if (spec.end <= spec.start) t.fail("end", "expected a time after start");
-  spec.barsPerFibre = t.integer("bars_per_fibre", 4);
-  if (spec.barsPerFibre < 2 || spec.barsPerFibre > 16)
-    t.fail("bars_per_fibre", "expected 2-16 bars per fibre");
+  spec.end = windowEnd(t, spec.start);
+  spec.barsPerFibre = t.integer("bars_per_fibre", 4, 2, 16);
   // Ligament tissue 1.1 g/cm^3 [U: soft-tissue value, as Mo 2018's 1.12 g/cm^3 muscle].
   constexpr Dimension kDensity{{-3, 1, 0, 0}};  // kg/m^3
   spec.density = t.quantity("density", kDensity, 1100.0);
@@ -124,16 +133,17 @@ void readOne(const TomlReader& t, Model& m, const LowerLimbShapes& shapes) {
   mesh.fromFraction = leg->cuts[0];
   mesh.toFraction = leg->cuts[1];
   mesh.elementSize = t.quantity("element_size", dim::length, 6e-3);
-  mesh.wallLayers = t.integer("wall_layers", 3);
+  // 3 to 8 layers through the cortical wall: 3 for its bending stress (issue 4); 8 [U: the
+  // cortex is 2-8 mm thick, so 8 layers give sub-millimetre elements, below the 2 mm edge
+  // allowed along the shaft, and bound the mesh's size].
+  mesh.wallLayers = t.integer("wall_layers", 3, 3, 8);
   if (mesh.elementSize < 2e-3 || mesh.elementSize > 10e-3)
     t.fail("element_size", "expected 2-10 mm (the sources use 4-8 mm)");
-  if (mesh.wallLayers < 3) t.fail("wall_layers", "expected at least 3 layers through the wall");
 
   ShaftSubstructureSpec spec;
   spec.name = leg->prefix + bone + "_shaft.fe";
   spec.window.start = windowStart(t, m);
-  spec.window.end = t.quantity("end", dim::time, 1e300);
-  if (spec.window.end <= spec.window.start) t.fail("end", "expected a time after start");
+  spec.window.end = windowEnd(t, spec.window.start);
   const int* piece = femur ? leg->femur : leg->tibia;
   spec.proximal = piece[0], spec.shaft = piece[1], spec.distal = piece[2];
   spec.sections.count = 0;
@@ -163,6 +173,20 @@ void readOne(const TomlReader& t, Model& m, const LowerLimbShapes& shapes) {
   }
 }
 
+// One substructure per bone (or knee): two would both take over the same rigid pieces and glue.
+void refuseTwoOnOneRegion(const TomlReader& root) {
+  std::vector<std::pair<std::string, std::string>> seen;  // region, the entry's key
+  for (const TomlReader& t : root.arrayOfTables("substructures")) {
+    if (!t.has("region")) continue;  // readOne reports the missing key
+    const std::string region = t.string("region");
+    for (const auto& [other, key] : seen)
+      if (other == region)
+        t.fail("region", "\"" + region + "\" is also the region of " + key +
+                             ": expected one substructure per bone or knee");
+    seen.emplace_back(region, t.dotted("region"));
+  }
+}
+
 }  // namespace
 
 void readSubstructures(const TomlReader& root, Model& model, const LowerLimbShapes& shapes) {
@@ -170,6 +194,7 @@ void readSubstructures(const TomlReader& root, Model& model, const LowerLimbShap
   auto knee = [](const TomlReader& t) {
     return t.has("region") && t.string("region").find(".knee_ligaments") != std::string::npos;
   };
+  refuseTwoOnOneRegion(root);
   for (bool fibres : {false, true})
     for (const TomlReader& t : root.arrayOfTables("substructures"))
       if (knee(t) == fibres) readOne(t, model, shapes);

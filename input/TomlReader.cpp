@@ -1,5 +1,8 @@
 #include "input/TomlReader.h"
 
+#include <cmath>
+#include <cstdint>
+#include <limits>
 #include <sstream>
 
 #include "core/Error.h"
@@ -112,7 +115,13 @@ std::vector<double> TomlReader::list(const std::string& key, const Dimension& d)
       fail(key, std::string(e.what()) + ", got \"" + text + "\"");
     }
   }
-  for (double& v : values) v *= factor;
+  for (double& v : values) {
+    try {
+      v = finiteQuantity(v * factor, d);
+    } catch (const std::invalid_argument& e) {
+      fail(key, std::string(e.what()) + ", got \"" + text + "\"");
+    }
+  }
   return values;
 }
 
@@ -129,8 +138,9 @@ Vec3 TomlReader::vector(const std::string& key, const Dimension& d, const Vec3& 
 double TomlReader::number(const std::string& key) const {
   const toml::node* n = node(key);
   if (!n) fail(key, "missing key: expected a number");
-  if (auto v = n->value<double>()) return *v;
-  fail(key, "expected a number, got " + describeNode(*n));
+  // TOML has nan and inf literals; no key of legsim means them.
+  if (auto v = n->value<double>(); v && std::isfinite(*v)) return *v;
+  fail(key, "expected a finite number, got " + describeNode(*n));
 }
 
 double TomlReader::number(const std::string& key, double fallback) const {
@@ -141,7 +151,18 @@ int TomlReader::integer(const std::string& key, int fallback) const {
   const toml::node* n = node(key);
   if (!n) return fallback;
   if (!n->is_integer()) fail(key, "expected an integer, got " + describeNode(*n));
-  return static_cast<int>(n->as_integer()->get());
+  const int64_t v = n->as_integer()->get();
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    fail(key, "expected an integer that fits 32 bits, got " + describeNode(*n));
+  return static_cast<int>(v);
+}
+
+int TomlReader::integer(const std::string& key, int fallback, int min, int max) const {
+  const int v = integer(key, fallback);
+  if (v < min || v > max)
+    fail(key, "expected an integer from " + std::to_string(min) + " to " + std::to_string(max) +
+                  ", got " + std::to_string(v));
+  return v;
 }
 
 bool TomlReader::boolean(const std::string& key, bool fallback) const {

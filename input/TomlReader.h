@@ -24,6 +24,8 @@ class TomlReader {
 
   bool has(const std::string& key) const;
   bool isTable(const std::string& key) const;  // present and a table
+  // Every number read is finite (NaN, inf and values that overflow in SI are refused here, so that
+  // no range check downstream can miss them).
   // Quantities with units: "6.25 kg". Vectors: "0 -45 100 mm" (three numbers, then the unit).
   double quantity(const std::string& key, const Dimension& d) const;
   double quantity(const std::string& key, const Dimension& d, double fallback) const;
@@ -34,6 +36,8 @@ class TomlReader {
   double number(const std::string& key, double fallback) const;  // dimensionless
   double number(const std::string& key) const;
   int integer(const std::string& key, int fallback) const;
+  // An integer in [min, max]: a count that allocates or loops has an upper bound.
+  int integer(const std::string& key, int fallback, int min, int max) const;
   bool boolean(const std::string& key, bool fallback) const;
   std::string string(const std::string& key) const;
   std::string string(const std::string& key, const std::string& fallback) const;

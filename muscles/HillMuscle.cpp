@@ -36,9 +36,12 @@ HillShape HillShape::standard() {
 
 double ExcitationProfile::at(double t) const {
   if (time.empty()) return 0.0;
-  if (t <= time.front()) return excitation.front();
-  if (t >= time.back()) return excitation.back();
+  // Written so that a NaN time (or NaN table times) falls on the first value: upper_bound would
+  // otherwise return the first entry and index before it.
+  if (!(t > time.front())) return excitation.front();
+  if (!(t < time.back())) return excitation.back();
   size_t i = std::upper_bound(time.begin(), time.end(), t) - time.begin();
+  if (i == 0 || i >= time.size()) return excitation.front();  // unordered (NaN) table times
   double u = (t - time[i - 1]) / (time[i] - time[i - 1]);
   return excitation[i - 1] + u * (excitation[i] - excitation[i - 1]);
 }

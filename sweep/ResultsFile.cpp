@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -90,6 +91,7 @@ ResultsTable readResults(const std::string& path) {
   size_t pos = 0;
   int line = 0;
   std::vector<std::string> fields;
+  std::map<int, int> lineOfCase;  // a case has one row: a second one is an edited file
   while (pos < text.size()) {
     size_t end = text.find('\n', pos);
     bool last = end == std::string::npos || end + 1 == text.size();
@@ -99,14 +101,19 @@ ResultsTable readResults(const std::string& path) {
     if (whole && line == 1) {
       t.header = fields;
     } else if (whole && fields.size() == t.header.size()) {
+      int id = -1;
       try {
-        caseId(fields[0]);
+        id = caseId(fields[0]);
       } catch (const std::exception&) {
         throw InputError(path + ":" + std::to_string(line) +
                          ": case: expected a case id (an "
                          "integer from 0), got \"" +
                          fields[0] + "\"");
       }
+      if (auto [at, fresh] = lineOfCase.emplace(id, line); !fresh)
+        throw InputError(path + ":" + std::to_string(line) + ": case " + fields[0] +
+                         ": a second row for this case (the first is on line " +
+                         std::to_string(at->second) + "); expected one row per case");
       t.rows.push_back(fields);
     } else if (last) {
       t.tornTail = true;  // killed while writing it

@@ -20,7 +20,7 @@ struct RangeEnd {
 
 RangeEnd rangeEnd(const SweepReader& r, const toml::node& n, const std::string& key) {
   RangeEnd e;
-  if (auto v = n.value<double>(); v && !n.is_string()) {
+  if (auto v = n.value<double>(); v && !n.is_string() && std::isfinite(*v)) {
     e.numbers.push_back(*v);
     return e;
   }

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "core/Error.h"
@@ -53,6 +54,14 @@ SweepOutput::SweepOutput(const SweepSpec& spec, const std::string& dir, bool res
     std::filesystem::rename(tmp, planPath);
   }
   results_ = std::make_unique<ResultsFile>(resultsPath(), resultsHeader(spec));
+  std::set<int> planned;
+  for (const auto& c : spec.cases) planned.insert(c.index);
+  for (int id : results_->done())
+    if (!planned.count(id))
+      throw InputError(resultsPath() + ": holds a row for case " + std::to_string(id) +
+                       ", which is not in the plan (" + planPath + ", " +
+                       std::to_string(spec.cases.size()) +
+                       " cases): expected rows of planned cases only; give another --out");
   for (int id : results_->done())
     if (!shard_.holds(id))
       throw InputError(resultsPath() + ": holds case " + std::to_string(id) +

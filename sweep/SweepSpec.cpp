@@ -10,6 +10,7 @@
 
 #include "core/Error.h"
 #include "input/Embedded.h"
+#include "input/InputFile.h"
 #include "input/Scenario.h"
 #include "input/TomlReader.h"
 #include "sweep/SampleRanges.h"
@@ -93,12 +94,14 @@ void readBase(const SweepReader& r, const toml::node& n, SweepSpec& s) {
   s.base = n.as_string()->get();
   std::filesystem::path p = s.base;
   if (p.is_relative()) p = std::filesystem::path(r.file()).parent_path() / p;
-  if (std::ifstream in(p); in && std::filesystem::is_regular_file(p)) {
-    std::stringstream ss;
-    ss << in.rdbuf();
-    s.baseFile = p.string(), s.baseText = ss.str();
-    return;
-  }
+  if (!std::filesystem::is_directory(p)) try {
+      if (auto text = readInputFile(p.string(), "scenario file")) {
+        s.baseFile = p.string(), s.baseText = *text;
+        return;
+      }
+    } catch (const InputError& e) {
+      r.fail(&n, "sweep.base", e.what());
+    }
   for (const auto& b : builtinScenarios())
     if (b.name == s.base) {
       s.baseFile = b.path, s.baseText = embeddedFile(b.path);
@@ -187,11 +190,9 @@ SweepSpec parseSweep(const std::string& text, const std::string& file,
 }
 
 SweepSpec loadSweep(const std::string& path, const std::vector<std::string>& extraFixed) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot read the sweep file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseSweep(ss.str(), path, extraFixed);
+  const auto text = readInputFile(path, "sweep file");
+  if (!text) throw InputError(path + ": cannot read the sweep file: no such file");
+  return parseSweep(*text, path, extraFixed);
 }
 
 }  // namespace legsim

@@ -144,7 +144,10 @@ TEST(ScenarioErrors, RuptureStrainWidth) {
     std::string e =
         errorOf(base(), {std::string("model.ligaments.ACL.rupture_strain_width=") + bad});
     EXPECT_NE(e.find("model.ligaments.ACL.rupture_strain_width"), std::string::npos) << bad << e;
-    EXPECT_NE(e.find("(0, 1]"), std::string::npos) << e;
+    // NaN is refused by the reader itself, before the range check.
+    EXPECT_NE(e.find(std::string(bad) == "nan" ? "expected a finite number" : "(0, 1]"),
+              std::string::npos)
+        << e;
   }
   auto m = loadScenario(base(), "test.toml", {"model.ligaments.ACL.rupture_strain_width=0.03"});
   int seen = 0;
