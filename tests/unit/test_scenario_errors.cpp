@@ -5,6 +5,7 @@
 #include "input/Embedded.h"
 #include "input/Scenario.h"
 #include "rigid/Ligament.h"
+#include "support/ScenarioErrors.h"
 
 using namespace legsim;
 
@@ -12,12 +13,7 @@ namespace {
 std::string base() { return embeddedFile("scenarios/pedestrian_below_knee_passive.toml"); }
 
 std::string errorOf(const std::string& text, const std::vector<std::string>& sets = {}) {
-  try {
-    loadScenario(text, "test.toml", sets);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return legsim::testing::scenarioErrorOf(text, sets);
 }
 }  // namespace
 
