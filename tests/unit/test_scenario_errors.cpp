@@ -5,6 +5,7 @@
 #include "input/Embedded.h"
 #include "input/Scenario.h"
 #include "rigid/Ligament.h"
+#include "support/ScenarioErrors.h"
 
 using namespace legsim;
 
@@ -12,12 +13,7 @@ namespace {
 std::string base() { return embeddedFile("scenarios/pedestrian_below_knee_passive.toml"); }
 
 std::string errorOf(const std::string& text, const std::vector<std::string>& sets = {}) {
-  try {
-    loadScenario(text, "test.toml", sets);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return legsim::testing::scenarioErrorOf(text, sets);
 }
 }  // namespace
 
@@ -144,7 +140,10 @@ TEST(ScenarioErrors, RuptureStrainWidth) {
     std::string e =
         errorOf(base(), {std::string("model.ligaments.ACL.rupture_strain_width=") + bad});
     EXPECT_NE(e.find("model.ligaments.ACL.rupture_strain_width"), std::string::npos) << bad << e;
-    EXPECT_NE(e.find("(0, 1]"), std::string::npos) << e;
+    // NaN is refused by the reader itself, before the range check.
+    EXPECT_NE(e.find(std::string(bad) == "nan" ? "expected a finite number" : "(0, 1]"),
+              std::string::npos)
+        << e;
   }
   auto m = loadScenario(base(), "test.toml", {"model.ligaments.ACL.rupture_strain_width=0.03"});
   int seen = 0;
