@@ -221,15 +221,17 @@ void RigidSystem::addTorque(int b, const Vec3& t) {
   dBodyAddTorque(bodies_[b].id, t.x(), t.y(), t.z());
 }
 
+double RigidSystem::kineticEnergy(int b) const {
+  if (dBodyIsKinematic(bodies_[b].id)) return 0.0;  // prescribed bodies: their work is input work
+  Vec3 v = comVelocity(b);
+  Vec3 w_B = R_WB(b).transpose() * angularVelocity(b);
+  return 0.5 * bodies_[b].inertia.mass * v.squaredNorm() +
+         0.5 * w_B.dot(bodies_[b].inertia.I_Com * w_B);
+}
+
 double RigidSystem::kineticEnergy() const {
   double e = 0.0;
-  for (int b = 0; b < bodyCount(); ++b) {
-    if (dBodyIsKinematic(bodies_[b].id)) continue;  // prescribed bodies: their work is input work
-    Vec3 v = comVelocity(b);
-    Vec3 w_B = R_WB(b).transpose() * angularVelocity(b);
-    e += 0.5 * bodies_[b].inertia.mass * v.squaredNorm() +
-         0.5 * w_B.dot(bodies_[b].inertia.I_Com * w_B);
-  }
+  for (int b = 0; b < bodyCount(); ++b) e += kineticEnergy(b);
   return e;
 }
 

@@ -109,6 +109,7 @@ class RigidSystem {
 
   // Energy of the rigid bodies: kinetic, and potential of gravity relative to the world origin.
   double kineticEnergy() const;
+  double kineticEnergy(int body) const;  // 0 for a prescribed body
   double gravityPotential() const;
   Vec3 linearMomentum() const;
   Vec3 angularMomentum(const Vec3& p_WO) const;  // about the point O

@@ -561,10 +561,37 @@ void Simulation::closeEnergyBalance(const EnergyReport& now) {
       std::max(energyScale_, energy_.kinetic + energy_.stored + std::abs(energy_.inputWork) +
                                  std::abs(energy_.constraintWork) + 1.0);
   if (!std::isfinite(balance)) throw DivergenceError(time_, "energy became NaN");
-  if (balance > model_.energyTolerance * energyScale_)
-    throw DivergenceError(time_, "energy grew by " + std::to_string(balance) +
-                                     " J without a source (energy scale " +
-                                     std::to_string(energyScale_) + " J); try a smaller time step");
+  if (balance > model_.energyTolerance * energyScale_) reportEnergyGrowth(balance);
+}
+
+void Simulation::reportEnergyGrowth(double balance) const {
+  // Where the energy is: the body holding the most kinetic energy, and the element with the largest
+  // dissipation power and stored energy (evaluated again on a copy of the history; the run stops
+  // here, so the forces this adds to the bodies are never integrated).
+  int body = 0;
+  for (int b = 1; b < sys_->bodyCount(); ++b)
+    if (sys_->kineticEnergy(b) > sys_->kineticEnergy(body)) body = b;
+  std::vector<double> copy = history_;
+  int hot = -1, full = -1;
+  double power = 0.0, stored = 0.0;
+  for (int i : applyOrder_) {
+    const EnergyReport r =
+        model_.elements[i]->apply(*sys_, copy.data() + historyOffset_[i], context(i));
+    if (r.dissipationPower > power) power = r.dissipationPower, hot = i;
+    if (r.stored > stored) stored = r.stored, full = i;
+  }
+  char text[640];
+  std::snprintf(text, sizeof text,
+                "energy grew by %.6g J without a source (energy scale %.6g J). Most kinetic "
+                "energy: body %s, %.4g J (%.3g m/s, %.3g rad/s); largest dissipation power: %s "
+                "(%.4g W); largest stored energy: %s (%.4g J). A smaller step helps only when a "
+                "stiff element acts on a light body (stable step about 2 sqrt(m/k)); otherwise the "
+                "state or law of the elements named is where the energy came from",
+                balance, energyScale_, sys_->bodyName(body).c_str(), sys_->kineticEnergy(body),
+                sys_->comVelocity(body).norm(), sys_->angularVelocity(body).norm(),
+                hot >= 0 ? model_.elements[hot]->name().c_str() : "none", power,
+                full >= 0 ? model_.elements[full]->name().c_str() : "none", stored);
+  throw DivergenceError(time_, text);
 }
 
 void Simulation::accountConstraintWork() {

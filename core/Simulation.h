@@ -77,6 +77,7 @@ class Simulation {
   // Throws the DivergenceError naming the element that put a bad load on `body` (the elements
   // re-applied on a copy of the history).
   [[noreturn]] void reportBadLoad(int body, std::vector<double> history);
+  [[noreturn]] void reportEnergyGrowth(double balance) const;
   void advance();  // the body of step()
   void closeEnergyBalance(const EnergyReport& now);
   void accountConstraintWork();

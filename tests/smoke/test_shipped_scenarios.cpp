@@ -153,6 +153,10 @@ TEST(Cli, DivergingRunStopsWithCodeThreeAndKeepsItsOutputs) {
   std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("\"completed\": false"), std::string::npos);
   EXPECT_NE(text.find("diverged"), std::string::npos);
+  // The message says where the energy is (issue 16 item 4), not only "try a smaller time step".
+  EXPECT_NE(text.find("Most kinetic energy: body "), std::string::npos) << text;
+  EXPECT_NE(text.find("largest dissipation power: right."), std::string::npos) << text;
+  EXPECT_NE(text.find("largest stored energy: right."), std::string::npos) << text;
 }
 }  // namespace
 
