@@ -53,6 +53,7 @@ add_library(legsim_lib STATIC
   core/FibrePath.cpp
   core/Channels.cpp
   core/EvaluationWindow.cpp
+  core/GlueFracture.cpp
   core/Simulation.cpp
   core/MassLending.cpp
   core/ContinuousState.cpp

@@ -126,11 +126,15 @@ Simulation::Simulation(const Model& model) : model_(model), sys_(makeInitialSyst
         specs.push_back({model_.fixtures[i].name + ".reaction_force", "N"});
     }
   for (const auto& c : model_.frictionContacts) specs.push_back({c.name + ".normal_force", "N"});
+  const size_t beforeFractures = specs.size();
+  GlueFractures::listChannels(model_, specs);
+  fractureChannels_ = static_cast<int>(specs.size() - beforeFractures);
   specs.push_back({"energy.kinetic", "J"});
   specs.push_back({"energy.stored", "J"});
   specs.push_back({"energy.dissipated", "J"});
   specs.push_back({"energy.balance_error", "J"});
   recorder_.add(specs);
+  fractures_ = std::make_unique<GlueFractures>(model_, recorder_);
   window_ = std::make_unique<EvaluationWindow>(model_.window, recorder_);
   for (const auto& rule : model_.releases) {
     int c = recorder_.find(rule.channel);
@@ -379,6 +383,7 @@ void Simulation::advance() {
   endSubstructureSteps();
   sampleChannels();
   supersedeChannels();
+  fractures_->update(time_, *sys_, fixtureJoints_, fixtureFeedback_, recorder_.values());
   recorder_.updatePeaks(time_);
   if (window_->update(time_, h, recorder_.currentValues())) recorder_.closeWindow(time_);
   applyReleases();
@@ -390,7 +395,10 @@ void Simulation::refixGlue(const std::vector<int>& bodies) {
     bool fixed = f.kind == FixtureSpec::Kind::Glue || f.kind == FixtureSpec::Kind::Clamp;
     bool touches = std::find(bodies.begin(), bodies.end(), f.body) != bodies.end() ||
                    std::find(bodies.begin(), bodies.end(), f.other) != bodies.end();
-    if (fixed && touches && dJointIsEnabled(fixtureJoints_[k])) dJointSetFixed(fixtureJoints_[k]);
+    // A broken glue is a ball joint now (GlueFractures): nothing to fix again.
+    if (fixed && touches && dJointIsEnabled(fixtureJoints_[k]) &&
+        dJointGetType(fixtureJoints_[k]) == dJointTypeFixed)
+      dJointSetFixed(fixtureJoints_[k]);
   }
 }
 
@@ -630,7 +638,7 @@ void Simulation::sampleChannels() {
                                        out + channelOffset_[c]);
   for (size_t i = 0; i < model_.probes.size(); ++i, ++c)
     model_.probes[i]->sample(*sys_, fixtureFeedback_, out + channelOffset_[c]);
-  int next = recorder_.size() - 4 - static_cast<int>(contactForce_.size()) -
+  int next = recorder_.size() - 4 - fractureChannels_ - static_cast<int>(contactForce_.size()) -
              static_cast<int>(reactionFixtures_.size());
   for (int i : reactionFixtures_) {
     bool torque = model_.fixtures[i].kind == FixtureSpec::Kind::NoRotation;
@@ -638,6 +646,7 @@ void Simulation::sampleChannels() {
     out[next++] = Vec3(f[0], f[1], f[2]).norm();
   }
   for (double f : contactForce_) out[next++] = f;
+  next += fractureChannels_;  // written by GlueFractures::update
   out[next++] = energy_.kinetic;
   out[next++] = energy_.stored;
   out[next++] = energy_.dissipated + energy_.dissipatedState;
@@ -660,7 +669,7 @@ void Simulation::run(const std::function<void(double)>& progress,
 }
 
 std::vector<ElementEvent> Simulation::events() const {
-  std::vector<ElementEvent> out;
+  std::vector<ElementEvent> out = fractures_->events();
   for (size_t i = 0; i < model_.elements.size(); ++i)
     model_.elements[i]->listEvents(history_.data() + historyOffset_[i], out);
   return out;

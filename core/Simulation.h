@@ -8,6 +8,7 @@
 
 #include "core/ContinuousState.h"
 #include "core/EvaluationWindow.h"
+#include "core/GlueFracture.h"
 #include "core/Model.h"
 #include "core/PeakDetector.h"
 
@@ -119,7 +120,9 @@ class Simulation {
   std::vector<Vec3> v0_, w0_;         // body velocities at the start of the step
   ChannelRecorder recorder_;
   std::unique_ptr<EvaluationWindow> window_;
-  std::vector<int> channelOffset_;  // per element, then per probe
+  std::unique_ptr<GlueFractures> fractures_;  // rigid-mode bone fracture (ADR 0022)
+  int fractureChannels_ = 0;                  // the last channels before the energy ones
+  std::vector<int> channelOffset_;            // per element, then per probe
   EnergyBalance energy_;
   EnergyReport lastPowers_;  // element powers at the last closed time of the balance
   long lastClosedStep_ = -1;

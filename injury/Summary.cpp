@@ -129,6 +129,12 @@ nlohmann::json summaryJson(const Simulation& sim, const RunStatus& status,
   }
   j["ligament_failures"] = failures;
   j["bone"] = boneRegions(rec, fractures);
+  // Rigid-mode fractures (ADR 0022): the glued sections that broke, not FE regions.
+  json rigid = json::array();
+  for (const auto& [element, list] : fractures)
+    if (rec.find(element + ".fractured") >= 0)
+      for (const auto& e : list) rigid.push_back(e);
+  j["rigid_fractures"] = rigid;
   j["reflexes"] = reflexes;
   j["activation_releases"] = releases;
   j["model_notes"] = sim.model().notes;
@@ -193,6 +199,12 @@ std::string summaryTable(const Simulation& sim, const RunStatus& status,
     os << line;
   }
   auto events = sim.events();
+  for (const auto& e : events)
+    if (e.kind == ElementEvent::Kind::Fracture && rec.find(e.element + ".fractured") >= 0) {
+      std::snprintf(line, sizeof line, "  %-44s            at %6.1f ms\n",
+                    (e.element + " fractured").c_str(), e.time * 1e3);
+      os << line;
+    }
   std::erase_if(events,
                 [](const ElementEvent& e) { return e.kind != ElementEvent::Kind::Failure; });
   if (events.empty()) os << "  no ligament fibre failed\n";

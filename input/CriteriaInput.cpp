@@ -11,8 +11,8 @@ bool endsWith(const std::string& s, const std::string& tail) {
 }
 
 // The failures that end the impact phase: a knee ligament of either leg whose every fibre has
-// failed (its `.failed_fibres` channel, which the FE knee fibres supersede while active), and the
-// first eroded element of an FE bone region.
+// failed (its `.failed_fibres` channel, which the FE knee fibres supersede while active), the first
+// eroded element of an FE bone region, and a rigid long bone's glued section that broke (ADR 0022).
 std::vector<EvaluationWindowSpec::Failure> structuralFailures(const Model& m) {
   std::vector<EvaluationWindowSpec::Failure> out;
   for (const auto& e : m.elements) {
@@ -32,6 +32,9 @@ std::vector<EvaluationWindowSpec::Failure> structuralFailures(const Model& m) {
       if (c.name == e->name() + ".eroded_elements")
         out.push_back({c.name, 1.0, e->name() + " fractured (its first element eroded)"});
   }
+  for (const auto& f : m.fixtures)
+    if (f.kind == FixtureSpec::Kind::Glue && f.fracture.bendingMoment > 0.0)
+      out.push_back({f.name + ".fractured", 1.0, f.name + " fractured (rigid bone)"});
   return out;
 }
 

@@ -173,7 +173,8 @@ void readSimulation(const TomlReader& s, Model& m) {
   // The balance error allowed, as a fraction of the energy scale: above 10 [U: 40 times the
   // default] the check is switched off in effect.
   if (m.energyTolerance <= 0 || m.energyTolerance > 10)
-    s.fail("energy_tolerance", "must be positive and at most 10 (a fraction of the energy scale), e.g. 0.25");
+    s.fail("energy_tolerance",
+           "must be positive and at most 10 (a fraction of the energy scale), e.g. 0.25");
   // 10 s [U: the shipped scenarios run 30-600 ms; an impact is over well within a second, and a
   // longer run is most likely a unit slip (s for ms) that would run for hours].
   if (m.endTime <= 0 || m.endTime > 10.0)
@@ -237,6 +238,7 @@ LowerLimbOptions readModel(const TomlReader& r, const TomlReader& posture) {
   o.fleshScale = r.number("flesh_scale", 1.0);
   o.poseKnee = r.boolean("knee_posing", true);
   o.foot = r.boolean("foot", true);
+  o.boneFracture = r.boolean("bone_fracture", true);
   if (o.fleshScale <= 0) r.fail("flesh_scale", "must be positive (1 = the 50th-percentile male)");
   if (auto ligs = r.optionalTable("ligaments")) {
     auto known = kneeLigamentNames();

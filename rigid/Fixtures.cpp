@@ -1,6 +1,15 @@
 #include "rigid/Fixtures.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace legsim {
+
+double fractureIndex(const FixtureSpec::FractureTolerance& t, double m, double f) {
+  if (!(t.bendingMoment > 0.0)) return 0.0;
+  const double axial = t.axialCompression > 0.0 ? std::max(0.0, -f) / t.axialCompression : 0.0;
+  return std::abs(m) / t.bendingMoment + axial;
+}
 
 EnergyReport AppliedLoad::apply(RigidSystem& sys, double* h, const StepContext& ctx) const {
   Vec3 f = s_.followsBody ? Vec3(sys.R_WB(s_.body) * s_.force) : s_.force;

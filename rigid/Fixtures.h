@@ -16,7 +16,22 @@ struct FixtureSpec {
   int other = kGround;          // kGround for rig fixtures; the second piece for glue
   Vec3 p_W = Vec3::Zero();      // anchor (pin, hinge; section point of a glue), world, at start
   Vec3 axis_W = Vec3::UnitX();  // slider or hinge axis, world
+  // Glue only: the section's rigid-mode fracture tolerance (ADR 0022). A bending moment of 0: the
+  // glue never breaks.
+  struct FractureTolerance {
+    double bendingMoment = 0.0;     // N*m, resultant
+    double axialCompression = 0.0;  // N; 0: bending alone
+    std::string source;
+  };
+  FractureTolerance fracture;
+  Vec3 p_BSection = Vec3::Zero();  // glue: the section point in the second piece's frame
 };
+
+// A glued section's fracture index |M| / M_t + max(0, -F) / F_t, F the axial force (tension +):
+// the linear interaction of Mertz's Tibia Index. 1 or more breaks the section; 0 for a tolerance
+// without a bending moment.
+double fractureIndex(const FixtureSpec::FractureTolerance& t, double bendingMoment,
+                     double axialForce);
 
 // A constant force at a point of a body: direction fixed in the world or following the body.
 struct AppliedLoadSpec {

@@ -22,6 +22,20 @@
 namespace legsim {
 namespace {
 
+// Rigid-mode fracture tolerances of the glued long-bone sections (ADR 0022). The dynamic lateral
+// three-point bending failure moments of Kerrigan et al. 2003 (Li 2021's appendix; the shafts'
+// FE calibration, docs/fe.md): femur 382 +- 103 N*m, tibia 254 +- 71 N*m; the fibula's 21.7 N*m
+// (under 10 % of the tibia's) is left out of the shank's. Axial compression: the tibia's critical
+// force of the revised Tibia Index, 12 kN (Li 2021), with Mertz's linear interaction; no source
+// found for a femur shaft's axial tolerance, so the femur breaks in bending only (the searches are
+// in ADR 0022). Mid-shaft tolerances at the cuts (20 % and 80 % of the length) [U]: the sources
+// tested mid-shaft; Li 2021 notes that the tolerance varies along the shaft.
+const FixtureSpec::FractureTolerance kFemurFracture{
+    382.0, 0.0, "Kerrigan 2003 femur lateral bending 382 +- 103 N*m"};
+const FixtureSpec::FractureTolerance kTibiaFracture{
+    254.0, 12000.0,
+    "Kerrigan 2003 tibia bending 254 +- 71 N*m; F_c 12 kN of the revised TI (Li 2021)"};
+
 // --- Geometry of the Lenhart et al. 2015 model (right side, unscaled, m), from lenhart2015.osim.
 // ---
 const Vec3 kHipInPelvis(-0.0673, -0.0832, 0.0924);      // hip_r joint, parent frame translation
@@ -193,13 +207,13 @@ class LegBuilder {
     for (int i = 0; i < 3; ++i)
       femur_[i] = addBody(names[i], pieceInertia(pieces[i], Vec3::Zero(), knee_F_, thigh.length),
                           p_WF_, R_WF_);
-    glue("femur.upper", femur_[0], femur_[1], knee_F_ * o_.boneCuts[0]);
+    glue("femur.upper", femur_[0], femur_[1], knee_F_ * o_.boneCuts[0], kFemurFracture);
     // Sections along the shaft from the upper-cut wrench and the forces on the shaft.
     femurSections_ = {s_.prefix + "femur", femur_[1],     static_cast<int>(m_.fixtures.size()) - 1,
                       Vec3::Zero(),        knee_F_,       thigh,
                       o_.boneCuts[0],      o_.boneCuts[1]};
     m_.bodies[static_cast<size_t>(femur_[1])].logForces = true;
-    glue("femur.lower", femur_[1], femur_[2], knee_F_ * o_.boneCuts[1]);
+    glue("femur.lower", femur_[1], femur_[2], knee_F_ * o_.boneCuts[1], kFemurFracture);
   }
 
   void addTibia() {
@@ -208,17 +222,21 @@ class LegBuilder {
     for (int i = 0; i < 3; ++i)
       tibia_[i] = addBody(names[i], pieceInertia(pieces[i], Vec3::Zero(), ankle_T_, shank_.length),
                           p_WT_, R_WT_);
-    glue("tibia.upper", tibia_[0], tibia_[1], ankle_T_ * o_.boneCuts[0]);
-    glue("tibia.lower", tibia_[1], tibia_[2], ankle_T_ * o_.boneCuts[1]);
+    glue("tibia.upper", tibia_[0], tibia_[1], ankle_T_ * o_.boneCuts[0], kTibiaFracture);
+    glue("tibia.lower", tibia_[1], tibia_[2], ankle_T_ * o_.boneCuts[1], kTibiaFracture);
   }
 
-  // Glues two pieces at a section; records a load cell there.
-  void glue(const std::string& section, int proximal, int distal, const Vec3& p_BS) {
+  // Glues two pieces at a section, breakable past `tolerance` (with model.bone_fracture); records
+  // a load cell there.
+  void glue(const std::string& section, int proximal, int distal, const Vec3& p_BS,
+            const FixtureSpec::FractureTolerance& tolerance) {
     FixtureSpec f;
     f.name = s_.prefix + section;
     f.kind = FixtureSpec::Kind::Glue;
     f.body = proximal;
     f.other = distal;
+    f.p_BSection = p_BS;
+    if (o_.boneFracture) f.fracture = tolerance;
     m_.fixtures.push_back(f);
     loadCells_.push_back({f.name, static_cast<int>(m_.fixtures.size()) - 1, distal, p_BS});
   }

@@ -64,6 +64,8 @@ struct LowerLimbOptions {
   // (rigid/KneePosing.h); false: the tibia turned about the knee centre and the patella on the
   // Rajagopal 2016 tracking, the reference kinematics of the muscle moment arms.
   bool poseKnee = true;
+  // Long bones break in rigid mode at their glued sections past the bone's tolerance (ADR 0022).
+  bool boneFracture = true;
   LumbarOptions lumbar;
 };
 

@@ -55,6 +55,9 @@ const LigamentPeak kLigamentPeaks[] = {{"force", "force_peak", "N", true},
 const char* const kStepCheckColumns[] = {"step_check.compared [1]", "step_check.flagged [1]",
                                          "step_check.largest_change [1]", "step_check.moved"};
 
+// The glued sections of the rigid long bones: the time each fractured (ADR 0022), empty if not.
+const char* const kSections[] = {"femur.upper", "femur.lower", "tibia.upper", "tibia.lower"};
+
 // Eroded (fractured) elements of the FE shafts by the end; empty for a bone without a window.
 const char* const kFeShafts[] = {"femur_shaft", "tibia_shaft"};
 
@@ -79,6 +82,7 @@ std::vector<std::string> makeSummaryColumns() {
           out.push_back(name + " [" + p.unit + "]");
       }
     for (const char* shaft : kFeShafts) out.push_back(leg + shaft + ".fe.eroded_elements [1]");
+    for (const char* section : kSections) out.push_back(leg + section + ".fracture_time [s]");
   }
   out.push_back("impactor.force_peak [N]");
   out.push_back("evaluation_window.end [s]");
@@ -99,6 +103,7 @@ std::vector<std::string> summarise(const Simulation& sim) {
   std::map<std::string, Criterion> window, whole;
   for (auto& c : evaluateCriteria(rec, kLegs, CriteriaSpan::Window)) window[c.name] = c;
   for (auto& c : evaluateCriteria(rec, kLegs, CriteriaSpan::WholeRun)) whole[c.name] = c;
+  const std::vector<ElementEvent> events = sim.events();
   std::vector<std::string> out;
   auto cells = [&](bool present, double value, double time, double wholeRun) {
     out.push_back(present ? number(value) : "");
@@ -126,6 +131,13 @@ std::vector<std::string> summarise(const Simulation& sim) {
     for (const char* shaft : kFeShafts) {
       const int c = rec.find(leg + shaft + ".fe.eroded_elements");
       out.push_back(c < 0 ? "" : number(rec.runPeak(c).maxValue));
+    }
+    for (const char* section : kSections) {
+      std::string cell;
+      for (const auto& e : events)
+        if (e.kind == ElementEvent::Kind::Fracture && e.element == leg + section)
+          cell = number(e.time);
+      out.push_back(cell);
     }
   }
   // The largest contact force of any impactor (its pad's force channel). An impactor's pad is

@@ -128,7 +128,8 @@ TEST(EvaluationWindow, CriteriaOverTheWindowAndTheWholeRun) {
 // and headline inside it is at most its whole-run value.
 TEST(EvaluationWindow, DefaultScenarioClosesAfterTheFirstRupture) {
   auto m = loadScenarioFile("pedestrian_below_knee_passive");
-  EXPECT_EQ(m->window.failures.size(), 4u);  // right ACL, PCL, MCL, LCL
+  // The right ACL, PCL, MCL, LCL, and its four glued bone sections (ADR 0022).
+  EXPECT_EQ(m->window.failures.size(), 8u);
   Simulation sim(*m);
   sim.recorder().keepHistory(criteriaChannels({"right."}));
   sim.run();
