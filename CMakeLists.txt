@@ -47,8 +47,21 @@ add_custom_command(
   DEPENDS ${LEGSIM_SCENARIO_FILES} ${LEGSIM_DATA_FILES} ${CMAKE_SOURCE_DIR}/cmake/Embed.cmake
   COMMENT "Embedding scenarios and model data")
 
+# The version: git describe of the source tree, on every build (cmake/Version.cmake rewrites the
+# file only when it changes, so a new commit recompiles one file).
+set(LEGSIM_VERSION_CPP ${CMAKE_BINARY_DIR}/generated/Version.cpp)
+add_custom_target(legsim_version
+  COMMAND ${CMAKE_COMMAND} -DOUT=${LEGSIM_VERSION_CPP} -DROOT=${CMAKE_SOURCE_DIR}
+          "-DFALLBACK=${PROJECT_VERSION} (not a git checkout)" -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+          -P ${CMAKE_SOURCE_DIR}/cmake/Version.cmake
+  BYPRODUCTS ${LEGSIM_VERSION_CPP}
+  COMMENT "legsim version from git describe"
+  VERBATIM)
+
 add_library(legsim_lib STATIC
   core/Units.cpp
+  core/Sha256.cpp
+  core/RunProgress.cpp
   core/RigidSystem.cpp
   core/FibrePath.cpp
   core/Channels.cpp
@@ -96,6 +109,8 @@ add_library(legsim_lib STATIC
   injury/ReferenceRating.cpp
   injury/IsoMme.cpp
   input/TomlReader.cpp
+  input/TomlText.cpp
+  input/Provenance.cpp
   input/InputFile.cpp
   input/ComponentTest.cpp
   input/Scenario.cpp
@@ -133,11 +148,14 @@ add_library(legsim_lib STATIC
   sweep/CaseRunner.cpp
   sweep/ResultsFile.cpp
   sweep/SweepOutput.cpp
+  sweep/SweepProvenance.cpp
   sweep/Progress.cpp
   sweep/SweepRunner.cpp
   sweep/Merge.cpp
   sweep/Commands.cpp
-  ${LEGSIM_EMBED_CPP})
+  ${LEGSIM_EMBED_CPP}
+  ${LEGSIM_VERSION_CPP})
+add_dependencies(legsim_lib legsim_version)
 target_include_directories(legsim_lib PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(legsim_lib
   PUBLIC Eigen3::Eigen PkgConfig::ODE fcl tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json

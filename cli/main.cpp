@@ -1,5 +1,5 @@
 // legsim: the command-line front end. `legsim run [SCENARIO]`, `legsim list`, `legsim rate`,
-// `legsim export-mme`, `legsim sweep`, `legsim merge`, `legsim --help`.
+// `legsim export-mme`, `legsim sweep`, `legsim merge`, `legsim --help`, `legsim --version`.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
@@ -10,8 +10,10 @@
 #include <thread>
 
 #include "core/Error.h"
+#include "core/RunProgress.h"
 #include "core/Simulation.h"
 #include "core/Units.h"
+#include "core/Version.h"
 #include "injury/Criteria.h"
 #include "injury/CurveFile.h"
 #include "injury/IsoMme.h"
@@ -20,6 +22,7 @@
 #include "injury/StepRefinement.h"
 #include "injury/Summary.h"
 #include "input/ComponentTest.h"
+#include "input/Provenance.h"
 #include "input/Scenario.h"
 #include "substructures/FieldOutput.h"
 #include "sweep/Commands.h"
@@ -28,10 +31,10 @@ namespace {
 
 // A [component_test] scenario: one bone on its own (input/ComponentTest.h).
 int runComponentTestScenario(const std::string& scenario, const std::string& outDir,
-                             const std::vector<std::string>& overrides) {
+                             const std::vector<std::string>& overrides, bool quiet) {
   using namespace legsim;
   const ComponentTest test = loadComponentTest(scenario, overrides);
-  const ThreePointBendingResult r = runComponentTest(test, outDir);
+  const ThreePointBendingResult r = runComponentTest(test, outDir, quiet);
   std::printf("three-point bending, %s: peak force %.0f N (CFC %.0f) at %.1f mm, moment %.0f N*m, ",
               test.spec.profile.bone.c_str(), r.filteredPeakForce, test.spec.cfc,
               r.deflectionAtPeak * 1e3, r.peakMoment);
@@ -56,15 +59,15 @@ int runScenario(const std::string& scenario, const std::string& outDir,
                 const std::vector<std::string>& overrides, bool quiet) {
   using namespace legsim;
   if (!scenario.empty() && isComponentTest(scenario))
-    return runComponentTestScenario(scenario, outDir, overrides);
+    return runComponentTestScenario(scenario, outDir, overrides, quiet);
   auto model = loadScenarioFile(scenario.empty() ? kDefaultScenario : scenario, overrides);
   removeEarlierOutputs(outDir);
   std::filesystem::create_directories(outDir);
   std::ofstream log(outDir + "/run.log");
+  log << provenanceLog(model->source);
   log << "scenario " << model->name << "\n" << model->description << "\n";
   log << "time step " << model->timeStep << " s, end time " << model->endTime << " s, bodies "
       << model->bodies.size() << ", force elements " << model->elements.size() << "\n";
-  for (const auto& o : overrides) log << "override " << o << "\n";
   for (const auto& n : model->notes) log << "note: " << n << "\n";
   if (!model->notes.empty())
     std::cerr << "legsim: " << model->notes.size() << " model note(s) in " << outDir
@@ -75,25 +78,16 @@ int runScenario(const std::string& scenario, const std::string& outDir,
   sim.recorder().keepHistory(referenceChannels(*model));
   RunStatus status;
   auto start = std::chrono::steady_clock::now();
-  auto lastReport = start;
-  auto progress = [&](double t) {
-    auto now = std::chrono::steady_clock::now();
-    if (quiet || now - start < std::chrono::seconds(3) ||
-        now - lastReport < std::chrono::seconds(1))
-      return;
-    lastReport = now;
-    double elapsed = std::chrono::duration<double>(now - start).count();
-    std::fprintf(stderr, "\r  t = %6.1f ms of %6.1f ms (%3.0f %%), %.0f s left   ", t * 1e3,
-                 model->endTime * 1e3, 100 * t / model->endTime,
-                 elapsed * (model->endTime / t - 1));
-  };
+  RunProgress progress(model->endTime, quiet);
   FieldOutput fields(sim, outDir);
   try {
-    sim.run(progress, [&](const Simulation& s) { fields.afterStep(s); });
+    sim.run([&](double t) { progress.update(t); },
+            [&](const Simulation& s) { fields.afterStep(s); });
   } catch (const DivergenceError& e) {
     status.completed = false;
     status.message = e.what();
   }
+  progress.finish();
   status.wallSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   sim.recorder().close();
@@ -190,6 +184,8 @@ void addStepCheckOptions(CLI::App& command, StepCheckOptions& o, const std::stri
 
 int main(int argc, char** argv) {
   CLI::App app{"legsim: reduced-order multibody injury model of the human lower limb in impacts"};
+  // --version: what built this legsim (core/Version.h), the same text every output records.
+  app.set_version_flag("--version", std::string("legsim ") + legsim::legsimVersion());
   app.require_subcommand(1);
   std::string scenario, outDir = "out";
   std::vector<std::string> overrides;

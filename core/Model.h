@@ -9,6 +9,7 @@
 #include "core/EvaluationWindow.h"
 #include "core/ForceElement.h"
 #include "core/Probe.h"
+#include "core/ScenarioSource.h"
 #include "rigid/Fixtures.h"
 #include "rigid/FrictionContact.h"
 
@@ -45,7 +46,8 @@ struct ReferenceSpec {
 
 struct Model {
   std::string name;                   // scenario name
-  std::string description;            // what it reproduces and the source
+  std::string description;            // what it reproduces and the source, as written
+  ScenarioSource source;              // the file, its hash and the overrides applied
   Vec3 gravity = Vec3(0, -9.81, 0);   // m/s^2
   double timeStep = 1e-4;             // s, fixed ODE step
   double endTime = 0.1;               // s

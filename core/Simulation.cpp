@@ -654,7 +654,7 @@ void Simulation::run(const std::function<void(double)>& progress,
     step();
     if (steps_ % every == 0 || steps_ == total) recorder_.writeRow(time_);
     if (onStep) onStep(*this);
-    if (progress && steps_ % 1000 == 0) progress(time_);
+    if (progress) progress(time_);
   }
   closeEnergyAtEnd();
 }

@@ -54,7 +54,9 @@ class Simulation {
   void step();
   void closeEnergyAtEnd();
   // Runs to the model's end time, writing channels at the output interval when the recorder is
-  // open. progress(t), when given, is called every 1000 steps.
+  // open. progress(t), when given, is called after every step, so that a run whose steps are slow
+  // (an FE run: 10-100 ms a step) still reports; it should cost no more than a clock read when it
+  // has nothing to show (core/RunProgress.h).
   // onStep(sim), when given, is called after every step (field outputs such as VTK frames).
   void run(const std::function<void(double)>& progress = {},
            const std::function<void(const Simulation&)>& onStep = {});

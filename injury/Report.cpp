@@ -217,6 +217,27 @@ void criteriaTable(std::ostream& out, const nlohmann::json& s, const std::string
   out << "</table>\n";
 }
 
+// Under the title: which legsim built the report from which scenario text, then the scenario's
+// description; when overrides changed it, the description is flagged as the text as written and
+// the values used follow, so a reader never takes "25 km/h" for a run at 40 km/h.
+void provenanceLines(std::ostream& out, const nlohmann::json& s) {
+  static const nlohmann::json none = nlohmann::json::object();
+  const auto& p = s.value("provenance", none);
+  const auto& used = s["scenario"].value("values_used", none);
+  out << "<p class='provenance'>legsim " << escape(p.value("legsim_version", "unknown")) << " ("
+      << escape(p.value("build_type", "")) << "), scenario "
+      << escape(p.value("scenario_file", "unknown")) << ", sha256 "
+      << escape(p.value("scenario_sha256", "")) << "</p>\n<p>";
+  if (!used.empty()) out << "<b>Description as written; overridden below.</b> ";
+  out << escape(s["scenario"].value("description", std::string())) << "</p>\n";
+  if (used.empty()) return;
+  out << "<p>Overrides (value used):</p><ul>\n";
+  for (const auto& [key, value] : used.items())
+    out << "<li><code>" << escape(key) << " = " << escape(value.get<std::string>())
+        << "</code></li>\n";
+  out << "</ul>\n";
+}
+
 }  // namespace
 
 void writeReport(const std::string& dir, const std::vector<ReferenceSpec>& references) {
@@ -231,8 +252,8 @@ void writeReport(const std::string& dir, const std::vector<ReferenceSpec>& refer
       << "</title><style>body{font-family:sans-serif;margin:2em;max-width:60em}"
          "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 8px;"
          "text-align:left}td.n{text-align:right}</style></head><body>\n";
-  out << "<h1>" << escape(name) << "</h1>\n<p>"
-      << escape(s["scenario"].value("description", std::string())) << "</p>\n";
+  out << "<h1>" << escape(name) << "</h1>\n";
+  provenanceLines(out, s);
   const auto& status = s["status"];
   out << "<p>" << (status["completed"].get<bool>() ? "completed" : "STOPPED EARLY: ")
       << escape(status.value("message", "")) << "; " << status["steps"].get<long>() << " steps, "

@@ -9,6 +9,7 @@
 
 #include "injury/Criteria.h"
 #include "injury/ReferenceRating.h"
+#include "input/Provenance.h"
 
 namespace legsim {
 namespace {
@@ -79,7 +80,10 @@ nlohmann::json summaryJson(const Simulation& sim, const RunStatus& status,
   const ChannelRecorder& rec = sim.recorder();
   json j;
   j["schema"] = "legsim.summary/1";
-  j["scenario"] = {{"name", m.name}, {"description", m.description}};
+  j["provenance"] = provenanceJson(m.source);
+  // The description is the scenario's text as written; values_used is what the overrides changed.
+  j["scenario"] = {
+      {"name", m.name}, {"description", m.description}, {"values_used", valuesUsedJson(m.source)}};
   j["status"] = {{"completed", status.completed},
                  {"message", status.message},
                  {"simulated_time_s", sim.time()},

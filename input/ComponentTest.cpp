@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/Error.h"
+#include "core/RunProgress.h"
+#include "input/Provenance.h"
 #include "input/Scenario.h"
 #include "substructures/MaterialRegistry.h"
 
@@ -101,7 +103,9 @@ nlohmann::json summaryJson(const ComponentTest& test, const ThreePointBendingRes
                            double cpuSeconds) {
   const ThreePointBendingSpec& s = test.spec;
   nlohmann::json j;
+  j["provenance"] = provenanceJson(test.source);
   j["scenario"] = test.file;
+  j["values_used"] = valuesUsedJson(test.source);
   j["kind"] = "three_point_bending";
   j["bone"] = s.profile.bone;
   j["load_direction"] = s.loadAxis == 0 ? "anterior-posterior" : "lateral-medial";
@@ -139,7 +143,7 @@ bool isComponentTest(const std::string& pathOrName) {
 ComponentTest loadComponentTest(const std::string& pathOrName,
                                 const std::vector<std::string>& overrides) {
   ComponentTest test;
-  const toml::table root = scenarioTable(pathOrName, overrides, test.file);
+  const toml::table root = scenarioTable(pathOrName, overrides, test.file, &test.source);
   TomlReader r(root, test.file);
   const TomlReader t = r.table("component_test");
   t.choice("kind", {"three_point_bending"});
@@ -148,19 +152,23 @@ ComponentTest loadComponentTest(const std::string& pathOrName,
   return test;
 }
 
-ThreePointBendingResult runComponentTest(const ComponentTest& test, const std::string& outDir) {
+ThreePointBendingResult runComponentTest(const ComponentTest& test, const std::string& outDir,
+                                         bool quiet) {
   std::filesystem::create_directories(outDir);
   ThreePointBendingSpec spec = test.spec;
   if (spec.vtkInterval > 0.0) spec.vtkDirectory = outDir;
   const std::clock_t cpu0 = std::clock();
-  const ThreePointBendingResult r = runThreePointBending(spec);
+  RunProgress progress(threePointBendingEndTime(spec), quiet);
+  const ThreePointBendingResult r =
+      runThreePointBending(spec, [&](double t) { progress.update(t); });
+  progress.finish();
   const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   writeChannels(r, outDir + "/channels.csv");
   std::ofstream(outDir + "/summary.json") << summaryJson(test, r, cpu).dump(2) << "\n";
   std::ofstream log(outDir + "/run.log");
-  log << "component test " << test.file << ": three-point bending of the " << spec.profile.bone
-      << ", " << r.elements << " hexahedra, " << r.steps << " steps of " << r.timeStep << " s, "
-      << cpu << " s CPU\n";
+  log << provenanceLog(test.source) << "component test " << test.file
+      << ": three-point bending of the " << spec.profile.bone << ", " << r.elements
+      << " hexahedra, " << r.steps << " steps of " << r.timeStep << " s, " << cpu << " s CPU\n";
   return r;
 }
 

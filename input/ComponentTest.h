@@ -5,12 +5,14 @@
 #include <string>
 #include <vector>
 
+#include "core/ScenarioSource.h"
 #include "substructures/ThreePointBending.h"
 
 namespace legsim {
 
 struct ComponentTest {
-  std::string file;  // where it was read from, for messages and the log
+  std::string file;       // where it was read from, for messages and the log
+  ScenarioSource source;  // its hash and overrides, for the outputs' provenance
   ThreePointBendingSpec spec;
 };
 
@@ -22,7 +24,8 @@ ComponentTest loadComponentTest(const std::string& pathOrName,
                                 const std::vector<std::string>& overrides = {});
 
 // Runs the test and writes channels.csv, summary.json and run.log to outDir, plus the VTK series
-// when the scenario asks for it (vtk_interval > 0).
-ThreePointBendingResult runComponentTest(const ComponentTest& test, const std::string& outDir);
+// when the scenario asks for it (vtk_interval > 0); its progress on stderr unless `quiet`.
+ThreePointBendingResult runComponentTest(const ComponentTest& test, const std::string& outDir,
+                                         bool quiet = true);
 
 }  // namespace legsim

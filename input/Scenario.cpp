@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/Error.h"
+#include "core/Sha256.h"
 #include "injury/KneeMeasures.h"
 #include "input/BrakePedal.h"
 #include "input/Compartment.h"
@@ -18,6 +19,7 @@
 #include "input/Restraint.h"
 #include "input/SubstructureInput.h"
 #include "input/TomlReader.h"
+#include "input/TomlText.h"
 #include "input/VehicleFront.h"
 #include "muscles/MuscleSet.h"
 #include "rigid/ContactLaw.h"
@@ -40,7 +42,8 @@ std::string joinUpTo(const std::vector<std::string>& parts, size_t n) {
 }
 
 // Applies "a.b.c=value" by parsing "c = value" as TOML and inserting it at a.b (creating tables).
-void applyOverride(toml::table& root, const std::string& text) {
+// Returns the key as a toml++ path ("impactors[0].speed" also for "impactors.0.speed").
+std::string applyOverride(toml::table& root, const std::string& text) {
   auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError("--set " + text + ": expected key=value, e.g. impactor.speed=\"40 km/h\"");
@@ -86,6 +89,7 @@ void applyOverride(toml::table& root, const std::string& text) {
     if (!t) throw InputError("--set " + text + ": " + part + " is not a table");
   }
   t->insert_or_assign(parts.back(), *parsed.get("v"));
+  return joinUpTo(parts, parts.size());
 }
 
 Mat3 orientation(const TomlReader& r, const std::string& key) {
@@ -173,7 +177,8 @@ void readSimulation(const TomlReader& s, Model& m) {
   // The balance error allowed, as a fraction of the energy scale: above 10 [U: 40 times the
   // default] the check is switched off in effect.
   if (m.energyTolerance <= 0 || m.energyTolerance > 10)
-    s.fail("energy_tolerance", "must be positive and at most 10 (a fraction of the energy scale), e.g. 0.25");
+    s.fail("energy_tolerance",
+           "must be positive and at most 10 (a fraction of the energy scale), e.g. 0.25");
   // 10 s [U: the shipped scenarios run 30-600 ms; an impact is over well within a second, and a
   // longer run is most likely a unit slip (s for ms) that would run for hours].
   if (m.endTime <= 0 || m.endTime > 10.0)
@@ -586,24 +591,44 @@ void readMuscles(const TomlReader& t, Model& m, const LowerLimbShapes& shapes) {
 
 namespace {
 
+// The scenario's TOML with the overrides applied; `keys`, when given, receives each overridden key
+// as a path, once, in the order first overridden.
 toml::table parseScenario(const std::string& text, const std::string& file,
-                          const std::vector<std::string>& overrides) {
+                          const std::vector<std::string>& overrides,
+                          std::vector<std::string>* keys = nullptr) {
   toml::table root = parseTomlText(text, file);
-  for (const auto& o : overrides) applyOverride(root, o);
+  for (const auto& o : overrides) {
+    std::string key = applyOverride(root, o);
+    if (keys && std::find(keys->begin(), keys->end(), key) == keys->end()) keys->push_back(key);
+  }
   return root;
+}
+
+// Where the model comes from: the text's hash, the overrides as given and the value each
+// overridden key holds once all are applied, which is the value the model reads.
+ScenarioSource describeSource(const std::string& text, const std::string& file,
+                              const std::vector<std::string>& overrides, const toml::table& root,
+                              const std::vector<std::string>& keys) {
+  ScenarioSource s{file, sha256Hex(text), overrides, {}};
+  for (const auto& key : keys)
+    if (const toml::node* v = root.at_path(key).node())
+      s.valuesUsed.emplace_back(key, tomlText(*v));
+  return s;
 }
 
 }  // namespace
 
 std::unique_ptr<Model> loadScenario(const std::string& text, const std::string& file,
                                     const std::vector<std::string>& overrides) {
-  toml::table root = parseScenario(text, file, overrides);
+  std::vector<std::string> keys;
+  toml::table root = parseScenario(text, file, overrides, &keys);
   if (root.contains("component_test"))
     throw InputError(file +
                      ": a [component_test] scenario (docs/scenario-format.md), not a "
                      "lower-limb model: run it with `legsim run`");
   TomlReader r(root, file);
   auto m = std::make_unique<Model>();
+  m->source = describeSource(text, file, overrides, root, keys);
   readSimulation(r.table("simulation"), *m);
   static const toml::table empty;
   TomlReader posture = r.has("posture") ? r.table("posture") : TomlReader(empty, file, "posture");
@@ -643,17 +668,20 @@ std::unique_ptr<Model> loadScenario(const std::string& text, const std::string& 
 
 namespace {
 
-// The text of a scenario file on disk or of a built-in scenario; `file` names it.
-std::string scenarioText(const std::string& pathOrName, std::string& file) {
+// The text of a scenario file on disk or of a built-in scenario; `file` names it in messages,
+// `origin` in the outputs' provenance (the path, or "builtin:<name>").
+std::string scenarioText(const std::string& pathOrName, std::string& file, std::string* origin) {
   // A directory of that name (an output folder) is not the scenario: a built-in name is.
   if (!std::filesystem::is_directory(pathOrName))
     if (auto text = readInputFile(pathOrName, "scenario file")) {
       file = pathOrName;
+      if (origin) *origin = pathOrName;
       return *text;
     }
   for (const auto& s : builtinScenarios())
     if (s.name == pathOrName) {
       file = s.path;
+      if (origin) *origin = "builtin:" + s.name;
       return embeddedFile(s.path);
     }
   throw InputError(pathOrName +
@@ -664,15 +692,21 @@ std::string scenarioText(const std::string& pathOrName, std::string& file) {
 
 std::unique_ptr<Model> loadScenarioFile(const std::string& pathOrName,
                                         const std::vector<std::string>& overrides) {
-  std::string file;
-  const std::string text = scenarioText(pathOrName, file);
-  return loadScenario(text, file, overrides);
+  std::string file, origin;
+  const std::string text = scenarioText(pathOrName, file, &origin);
+  auto model = loadScenario(text, file, overrides);
+  model->source.file = origin;
+  return model;
 }
 
 toml::table scenarioTable(const std::string& pathOrName, const std::vector<std::string>& overrides,
-                          std::string& file) {
-  const std::string text = scenarioText(pathOrName, file);
-  return parseScenario(text, file, overrides);
+                          std::string& file, ScenarioSource* source) {
+  std::string origin;
+  std::vector<std::string> keys;
+  const std::string text = scenarioText(pathOrName, file, &origin);
+  toml::table root = parseScenario(text, file, overrides, &keys);
+  if (source) *source = describeSource(text, origin, overrides, root, keys);
+  return root;
 }
 
 std::vector<ScenarioInfo> builtinScenarios() {

@@ -18,10 +18,10 @@ std::unique_ptr<Model> loadScenarioFile(const std::string& pathOrName,
                                         const std::vector<std::string>& overrides = {});
 
 // The TOML of a scenario (a path on disk or a built-in name) with the overrides applied; `file`
-// receives the name to use in messages. For readers of other scenario kinds
-// (input/ComponentTest.h).
+// receives the name to use in messages, `source` (when given) its provenance. For readers of
+// other scenario kinds (input/ComponentTest.h).
 toml::table scenarioTable(const std::string& pathOrName, const std::vector<std::string>& overrides,
-                          std::string& file);
+                          std::string& file, ScenarioSource* source = nullptr);
 
 // Built-in scenarios: name and the first line of their header comment.
 struct ScenarioInfo {

@@ -131,7 +131,12 @@ void checkSpec(const ThreePointBendingSpec& s) {
 
 }  // namespace
 
-ThreePointBendingResult runThreePointBending(const ThreePointBendingSpec& s) {
+double threePointBendingEndTime(const ThreePointBendingSpec& s) {
+  return s.maxDeflection / s.speed + s.rampTime;
+}
+
+ThreePointBendingResult runThreePointBending(const ThreePointBendingSpec& s,
+                                             const std::function<void(double)>& progress) {
   checkSpec(s);
   double addedMass = 0.0;
   const FeModel model = buildModel(s, addedMass);
@@ -145,7 +150,7 @@ ThreePointBendingResult runThreePointBending(const ThreePointBendingSpec& s) {
   res.addedMassShare = addedMass / (model.totalMass() - addedMass);
   double dt = 0.95 * driver.stableTimeStep();
   res.timeStep = dt;
-  const double tMax = s.maxDeflection / s.speed + s.rampTime;
+  const double tMax = threePointBendingEndTime(s);
   const double sampleInterval = s.recordEvery * dt;
   double nextSample = sampleInterval;
   std::unique_ptr<VtkWriter> vtk;
@@ -160,6 +165,7 @@ ThreePointBendingResult runThreePointBending(const ThreePointBendingSpec& s) {
     }
     driver.step(dt);
     ++res.steps;
+    if (progress) progress(driver.time());
     const double force = driver.contactForce(impactor).dot(travel);
     const double support = -(driver.contactForce(0) + driver.contactForce(1)).dot(travel);
     const double defl =

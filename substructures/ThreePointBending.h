@@ -3,6 +3,7 @@
 // cylindrical supports, a rigid cylindrical impactor at mid-span driven at a constant speed
 // (after a short linear ramp), frictionless penalty contact. Records impactor force against
 // impactor displacement, the peak force, and where and when elements first erode.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,11 @@ struct ThreePointBendingResult {
   double timeStep = 0.0;  // s
 };
 
-ThreePointBendingResult runThreePointBending(const ThreePointBendingSpec& spec);
+// The longest the test runs: the time to reach maxDeflection, s (it stops earlier after a
+// fracture, once the force has dropped).
+double threePointBendingEndTime(const ThreePointBendingSpec& spec);
+// progress(t), when given, is called after every explicit step with the time reached, s.
+ThreePointBendingResult runThreePointBending(const ThreePointBendingSpec& spec,
+                                             const std::function<void(double)>& progress = {});
 
 }  // namespace legsim

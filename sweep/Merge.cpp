@@ -27,6 +27,7 @@ bool sameResult(const std::vector<std::string>& a, const std::vector<std::string
 }  // namespace
 
 MergeTally mergeResults(const std::vector<std::string>& dirs, const std::string& outDir) {
+  namespace fs = std::filesystem;
   if (dirs.empty()) throw InputError("merge: expected at least one sweep output folder");
   const std::string plan = readText(dirs.front() + "/cases.csv");
   ResultsTable merged;
@@ -61,6 +62,9 @@ MergeTally mergeResults(const std::vector<std::string>& dirs, const std::string&
   tally.rows = static_cast<int>(merged.rows.size());
   std::filesystem::create_directories(outDir);
   std::ofstream(outDir + "/cases.csv", std::ios::binary | std::ios::trunc) << plan;
+  // The first shard's provenance stands for the merged folder (each shard ran the same plan).
+  if (const fs::path first = fs::path(dirs.front()) / "sweep.json"; fs::exists(first))
+    fs::copy_file(first, fs::path(outDir) / "sweep.json", fs::copy_options::overwrite_existing);
   writeSortedResults(std::move(merged), outDir + "/results.csv");
   return tally;
 }

@@ -4,23 +4,9 @@
 
 #include <cstdio>
 
+#include "core/RunProgress.h"  // formatDuration
+
 namespace legsim {
-namespace {
-
-std::string duration(double s) {
-  char text[32];
-  if (s < 60)
-    std::snprintf(text, sizeof text, "%.0f s", s);
-  else if (s < 3600)
-    std::snprintf(text, sizeof text, "%d min %02d s", static_cast<int>(s / 60),
-                  static_cast<int>(s) % 60);
-  else
-    std::snprintf(text, sizeof text, "%d h %02d min", static_cast<int>(s / 3600),
-                  static_cast<int>(s / 60) % 60);
-  return text;
-}
-
-}  // namespace
 
 Progress::Progress(std::string name, int total, bool quiet)
     : name_(std::move(name)),
@@ -50,8 +36,8 @@ void Progress::print(bool last) {
   if (quiet_) return;
   double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   double rate = elapsed > 0 ? done_ / elapsed : 0.0;
-  std::string eta = last ? "in " + duration(elapsed)
-                         : (rate > 0 ? "ETA " + duration((total_ - done_) / rate) : "ETA -");
+  std::string eta = last ? "in " + formatDuration(elapsed)
+                         : (rate > 0 ? "ETA " + formatDuration((total_ - done_) / rate) : "ETA -");
   std::fprintf(stderr, "%ssweep %s: %d/%d cases (%.0f %%), %d failed, %.1f cases/s, %s%s",
                terminal_ ? "\r" : "", name_.c_str(), done_, total_,
                total_ ? 100.0 * done_ / total_ : 100.0, failed_, rate, eta.c_str(),

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/Error.h"
+#include "sweep/SweepProvenance.h"
 
 namespace legsim {
 
@@ -72,6 +73,7 @@ SweepOutput::SweepOutput(const SweepSpec& spec, const std::string& dir, bool res
     ++shardSize_;
     if (!results_->done().count(spec.cases[i].index)) todo_.push_back(static_cast<int>(i));
   }
+  recordSweepProvenance(spec, dir, resume);  // once the folder is known to be this sweep's
 }
 
 bool SweepOutput::finish() {

@@ -1,6 +1,7 @@
 #pragma once
 // A sweep's output folder: cases.csv (the whole case plan: id, name and every override, the same
-// for every shard) and results.csv (the rows, ResultsFile.h). A new folder gets both; --resume
+// for every shard), sweep.json (its provenance, SweepProvenance.h) and results.csv (the rows,
+// ResultsFile.h). A new folder gets both; --resume
 // checks that cases.csv is the plan of this sweep and carries on with the cases not yet in
 // results.csv. When the shard is complete, results.csv is rewritten sorted by case id.
 #include <memory>

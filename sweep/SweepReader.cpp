@@ -1,24 +1,11 @@
 #include "sweep/SweepReader.h"
 
 #include <algorithm>
-#include <charconv>
 #include <sstream>
 
 #include "core/Error.h"
 
 namespace legsim {
-namespace {
-
-// Shortest text that reads back as the same double (std::to_chars), kept a TOML float.
-std::string formatFloat(double v) {
-  char text[40];
-  auto end = std::to_chars(text, text + sizeof text, v).ptr;
-  std::string s(text, end);
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // stays a TOML float
-  return s;
-}
-
-}  // namespace
 
 void SweepReader::fail(const toml::node* at, const std::string& key,
                        const std::string& message) const {
@@ -61,15 +48,6 @@ std::string describe(const toml::node& n) {
         os << v;
     });
   return os.str();
-}
-
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
 }
 
 std::string valueText(const SweepReader& r, const toml::node& n, const std::string& key) {

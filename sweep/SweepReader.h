@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "input/TomlText.h"  // quoted, formatFloat
+
 namespace legsim {
 
 class SweepReader {
@@ -28,7 +30,6 @@ class SweepReader {
 // The entries of a table in the order the file lists them (toml++ keeps tables sorted by key).
 std::vector<std::pair<std::string, const toml::node*>> inFileOrder(const toml::table& t);
 std::string describe(const toml::node& n);  // for "got ..." in messages
-std::string quoted(const std::string& s);   // a TOML basic string
 // A scalar TOML value as override text; arrays and tables are not scenario values.
 std::string valueText(const SweepReader& r, const toml::node& n, const std::string& key);
 // Keys of a sweep table are scenario keys: dotted, written in quotes ("impactors[0].speed").

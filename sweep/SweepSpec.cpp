@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/Error.h"
+#include "core/Sha256.h"
 #include "input/Embedded.h"
 #include "input/InputFile.h"
 #include "input/Scenario.h"
@@ -155,6 +156,7 @@ SweepSpec parseSweep(const std::string& text, const std::string& file,
   r.onlyKeys(root, "", {"sweep", "fixed", "grid", "cases", "latin_hypercube"});
   SweepSpec s;
   s.file = file;
+  s.fileSha256 = sha256Hex(text);
   readSweepTable(r, root, s);
   if (const toml::node* fixed = root.get("fixed")) {
     if (!fixed->is_table())

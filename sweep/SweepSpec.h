@@ -16,12 +16,13 @@ struct SweepCase {
 };
 
 struct SweepSpec {
-  std::string file;      // the sweep file, for messages
-  std::string name;      // [sweep] name
-  std::string base;      // [sweep] base as written
-  std::string baseFile;  // the base scenario's path (a file, or scenarios/<name>.toml built in)
-  std::string baseText;  // its text, read once and shared by every case
-  std::string method;    // "grid", "list" or "latin_hypercube"
+  std::string file;        // the sweep file, for messages
+  std::string fileSha256;  // of its text, for sweep.json (sweep/SweepProvenance.h)
+  std::string name;        // [sweep] name
+  std::string base;        // [sweep] base as written
+  std::string baseFile;    // the base scenario's path (a file, or scenarios/<name>.toml built in)
+  std::string baseText;    // its text, read once and shared by every case
+  std::string method;      // "grid", "list" or "latin_hypercube"
   std::vector<std::string> fixed;  // "key=value" overrides applied to every case, first
   std::vector<std::string> keys;   // the varied keys, in column order
   std::vector<SweepCase> cases;

@@ -7,20 +7,18 @@
 #include <filesystem>
 
 #include "input/Scenario.h"
+#include "support/Cli.h"
 #include "support/SweepFiles.h"
 #include "sweep/SweepSpec.h"
 
 using namespace legsim;
 using legsim::testing::freshDir;
+using legsim::testing::legsimCli;
 using legsim::testing::readFile;
 using legsim::testing::shortSweep;
 using legsim::testing::writeFile;
 
 namespace {
-
-int legsimCli(const std::string& args) {
-  return WEXITSTATUS(std::system((std::string(LEGSIM_BINARY) + " " + args).c_str()));
-}
 
 size_t lines(const std::string& text) { return std::count(text.begin(), text.end(), '\n'); }
 
