@@ -6,7 +6,9 @@
 # (a diverged case stops early), and the speed-up from 1 to 2 threads; checks that the rows are
 # the same. Other processes on the machine lower the wall-clock figures: the load average before
 # and after each run is printed beside them. Usage (Release build):
-#   bench/sweep_throughput.sh [build/legsim] [jobs list, default "1 2"]
+#   bench/sweep_throughput.sh [build/legsim] [jobs list, default "1 2"] [cases, default 1000]
+# With a case count other than 1000 the same sweep is drawn with that many cases (its
+# latin_hypercube.count replaced; issue 16's target: 10 000 cases on 2 threads in 5 min).
 # A thread count listed more than once is run again and its best rate kept ("1 2 1 2 1 2": the
 # best of three, for a machine that other jobs share).
 set -euo pipefail
@@ -14,8 +16,15 @@ cd "$(dirname "$0")/.."
 legsim=${1:-build/legsim}
 jobs_list=${2:-1 2}
 sweep=scenarios/sweeps/pedestrian_below_knee_lhs.toml
+count=${3:-1000}
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
+if [ "$count" != 1000 ]; then
+  # The base is a built-in name, so the copy resolves it wherever it lies.
+  sed "s/^count = 1000$/count = $count/" "$sweep" > "$scratch/sweep.toml"
+  grep -q "^count = $count$" "$scratch/sweep.toml" || { echo "cannot set the case count"; exit 2; }
+  sweep="$scratch/sweep.toml"
+fi
 echo "sweep $sweep; $(nproc) cores"
 declare -A rate
 for j in $jobs_list; do
