@@ -55,6 +55,11 @@ class Run:
             first[e["element"]] = min(first[e["element"]], e["time_s"])
         return sorted(first, key=first.get)
 
+    def fractured(self):
+        """Glued sections of the rigid bones that broke (ADR 0022), in order of time."""
+        events = sorted(self.summary.get("rigid_fractures", []), key=lambda e: e["time_s"])
+        return [f"{e['element']} at {1e3 * e['time_s']:.1f} ms" for e in events]
+
     def channels(self):
         if self._channels is None:
             with open(os.path.join(self.path, "channels.csv")) as f:
@@ -129,6 +134,10 @@ def pedestrian(t, legsim, work):
         t.same(f"standing, below knee, {s.upper()}", "ligaments with a failed fibre",
                ", ".join(run_.failed()) or "none", "none", soni + " (peaks below failure)")
     a3, a1 = ankle["s3"], ankle["s1"]
+    for where, runs in (("below knee", below), ("at ankle", ankle)):
+        for s, run_ in runs.items():
+            t.same(f"standing, {where}, {s.upper()}", "bone fractures (rigid model)",
+                   ", ".join(run_.fractured()) or "none", "none", soni + " (none reported)")
     t.near("standing, at ankle, S3", "impactor force peak", a3.peak("impactor.force"), 2400, 0.15,
            soni, "N", True)
     t.near("standing, at ankle, S3", "time of the impactor peak",

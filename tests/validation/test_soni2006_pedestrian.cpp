@@ -22,7 +22,7 @@ ScenarioRun ran(const std::string& scenario) {
 
 }  // namespace
 
-// Met: 2219 N at 7.2 ms in S3 (session 7).
+// Met: 2283 N in S3 (session 8; 2219 N without the rigid fracture at 5.9 ms, see below).
 TEST(Soni2006, AtTheAnkleTheImpactorForcePeaksAt2400N) {
   auto run = ran("pedestrian_at_ankle_s3");
   EXPECT_NEAR(run.peak("impactor.force").maxValue, 2400.0, kTolerance * 2400.0);
@@ -41,14 +41,17 @@ TEST(Soni2006, DISABLED_BelowTheKneeTheImpactorForcePeaksAt2720N) {
   EXPECT_NEAR(run.peak("impactor.force").maxValue, 2720.0, kTolerance * 2720.0);
 }
 
-// Missed: 7.2 ms.
-TEST(Soni2006, DISABLED_AtTheAnkleTheImpactorForcePeaksInSixMs) {
+// Met since session 8 (6.05 ms; 7.2 ms before), but for a reason the source does not share: the
+// rigid tibia's lower section fractures at 5.9 ms (ADR 0022: the mid-shaft tolerance at the distal
+// cut, [U]) and the impactor force peaks with it; Soni 2006 reports no fracture. Without fracture
+// (model.bone_fracture = false) the peak is at 7.2 ms and this target is missed.
+TEST(Soni2006, AtTheAnkleTheImpactorForcePeaksInSixMs) {
   auto run = ran("pedestrian_at_ankle_s3");
   EXPECT_NEAR(run.peak("impactor.force").maxTime, 6e-3, kTolerance * 6e-3);
 }
 
-// Missed: ACL 1044, PCL 1505, MCL 339 N (S3); ACL 1062, PCL 1409, MCL 348 N (S1); fibres fail in
-// both. The flat, frictionless plateau carries no shear under compression, so the knee shears on
+// Missed (the figures: docs/validation.md, generated): ACL and PCL peaks five to sixteen times
+// Soni's, and fibres fail in both states. The flat, frictionless plateau carries no shear under compression, so the knee shears on
 // its ligaments alone and the muscles' compression cannot stiffen it (issue 15 item 1).
 TEST(Soni2006, DISABLED_BelowTheKneeLigamentPeaksMatchWithAndWithoutMuscles) {
   auto s3 = ran("pedestrian_below_knee_s3");
@@ -64,4 +67,29 @@ TEST(Soni2006, DISABLED_BelowTheKneeLigamentPeaksMatchWithAndWithoutMuscles) {
   // "Activation lowers peak knee ligament forces by a factor of two or more" (Soni 2006/2007).
   for (const char* lig : {"right.ACL.force", "right.PCL.force"})
     EXPECT_GE(s3.peak(lig).maxValue / s1.peak(lig).maxValue, 2.0) << lig;
+}
+
+namespace {
+
+// The glued sections of the rigid bones that broke (ADR 0022).
+std::vector<std::string> fractures(const ScenarioRun& run) {
+  std::vector<std::string> out;
+  for (const auto& e : run.sim().events())
+    if (e.kind == legsim::ElementEvent::Kind::Fracture) out.push_back(e.element);
+  return out;
+}
+
+}  // namespace
+
+// Soni 2006 reports no bone fracture in any of these impacts.
+TEST(Soni2006, NoBoneFractureBelowTheKneeOrAtTheAnkleWithMuscles) {
+  for (const char* scenario :
+       {"pedestrian_below_knee_s3", "pedestrian_below_knee_s1", "pedestrian_at_ankle_s1"})
+    EXPECT_TRUE(fractures(ran(scenario)).empty()) << scenario;
+}
+
+// Missed: the rigid tibia's lower section (80 % of the shank) breaks at 5.9 ms in S3 at the ankle,
+// with the mid-shaft tolerance at the distal cut [U] (ADR 0022); Soni 2006 reports no fracture.
+TEST(Soni2006, DISABLED_NoBoneFractureAtTheAnkleWithoutMuscles) {
+  EXPECT_TRUE(fractures(ran("pedestrian_at_ankle_s3")).empty());
 }
