@@ -57,10 +57,16 @@ void velocityGradient(const hex::Frame& f, const double* vel, const int* nodes, 
 }  // namespace
 
 // Compiled twice: for x86-64-v3 (AVX2, FMA) and the baseline; the loader picks the one the CPU
-// runs.
-__attribute__((target_clones("arch=x86-64-v3", "default"))) FeEnergy FeModel::calcInternalForces(
-    const double* x, const double* v, double dt, double time, double* h, double* f,
-    ErosionLog* log) const {
+// runs. Not with clang (the sanitizer job, docs/fuzzing.md): clang 14 emits no dispatcher for a
+// member function cloned out of line, and the calls from other files stay undefined at link.
+#if defined(__clang__)
+#define LEGSIM_X86_64_V3_CLONES
+#else
+#define LEGSIM_X86_64_V3_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#endif
+LEGSIM_X86_64_V3_CLONES FeEnergy FeModel::calcInternalForces(const double* x, const double* v,
+                                                             double dt, double time, double* h,
+                                                             double* f, ErosionLog* log) const {
   const Layout& lay = *layout_;
   std::fill(f, f + 3 * nodes_, 0.0);
   double* stress[6];
