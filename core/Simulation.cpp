@@ -103,7 +103,7 @@ Simulation::Simulation(const Model& model) : model_(model), sys_(makeInitialSyst
     model_.elements[i]->initHistory(*sys_, history_.data() + historyOffset_[i]);
   createContinuousState();
   createFixtures();
-  contactGroup_ = dJointGroupCreate(0);
+  contactGroup_.reset(dJointGroupCreate(0));
   contactForce_.assign(model_.frictionContacts.size(), 0.0);
 
   // Channels: elements, probes, friction contacts, energy.
@@ -176,7 +176,6 @@ Simulation::Simulation(const Model& model) : model_(model), sys_(makeInitialSyst
 }
 
 Simulation::~Simulation() {
-  dJointGroupDestroy(contactGroup_);
   for (dJointID j : fixtureJoints_) dJointDestroy(j);
 }
 
@@ -231,7 +230,7 @@ void Simulation::createFixtures() {
 }
 
 void Simulation::createContactJoints() {
-  dJointGroupEmpty(contactGroup_);
+  dJointGroupEmpty(contactGroup_.get());
   contactJoints_.clear();
   contactFeedback_.clear();
   contactPair_.clear();
@@ -258,7 +257,7 @@ void Simulation::createContactJoints() {
         c.geom.normal[d] = n_W[d];
       }
       c.geom.depth = points[k].depth;
-      dJointID j = dJointCreateContact(sys_->world(), contactGroup_, &c);
+      dJointID j = dJointCreateContact(sys_->world(), contactGroup_.get(), &c);
       dJointAttach(j, sys_->odeBody(pair.a.body), sys_->odeBody(pair.b.body));
       contactFeedback_.push_back({});
       dJointSetFeedback(j, &contactFeedback_.back());

@@ -107,7 +107,12 @@ class Simulation {
   std::unique_ptr<ContinuousState> continuous_;
   std::vector<dJointID> fixtureJoints_;
   std::vector<dJointFeedback> fixtureFeedback_;
-  dJointGroupID contactGroup_;
+  // Owned here, so that a constructor that throws (a non-finite initial load) does not leak it
+  // (found by the fuzzer, docs/fuzzing.md); destroyed before sys_'s world.
+  struct JointGroupDestroy {
+    void operator()(dxJointGroup* g) const { dJointGroupDestroy(g); }
+  };
+  std::unique_ptr<dxJointGroup, JointGroupDestroy> contactGroup_;
   std::vector<dJointID> contactJoints_;
   std::vector<dJointFeedback> contactFeedback_;
   std::vector<int> contactPair_;       // friction pair of each contact joint of this step
