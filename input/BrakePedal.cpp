@@ -28,9 +28,7 @@ void readPedal(const TomlReader& t, Model& m, const LowerLimbShapes& shapes, dou
   if (m.findBody(s.name) != -2) t.fail("name", "\"" + s.name + "\" is already a body's name");
   const std::string side = t.choice("leg", {"right", "left"}, "right");
   const auto soles = forefootSoles(t, shapes, side);
-  Vec3 n = t.vector("normal", dim::none);
-  if (n.norm() < 1e-9) t.fail("normal", "must not be zero");
-  n.normalize();
+  const Vec3 n = t.direction("normal");
   s.travel_W = -n;
   s.stiffness = t.quantity("stiffness", dim::stiffness);
   if (s.stiffness <= 0) t.fail("stiffness", "must be positive");

@@ -9,9 +9,7 @@ namespace legsim {
 namespace {
 
 Vec3 unitVector(const TomlReader& t, const std::string& key, const Vec3& fallback) {
-  Vec3 v = fallback.norm() > 0.0 ? t.vector(key, dim::none, fallback) : t.vector(key, dim::none);
-  if (v.norm() < 1e-9) t.fail(key, "must not be zero");
-  return v.normalized();
+  return fallback.norm() > 0.0 ? t.direction(key, fallback) : t.direction(key);
 }
 
 }  // namespace

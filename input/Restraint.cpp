@@ -83,9 +83,7 @@ void addSeatSurface(const TomlReader& t, const std::string& name, Model& m,
     if (touch) centre += n * (touchingOffset(n) - (n.dot(centre) + 0.5 * size.y()));
     face = makeBox(name, kGround, centre, R, size);
   } else {
-    Vec3 n = t.vector("normal", dim::none);
-    if (n.norm() < 1e-9) t.fail("normal", "must not be zero");
-    n.normalize();
+    const Vec3 n = t.direction("normal");
     const double offset = touch ? touchingOffset(n) : n.dot(t.vector("point", dim::length));
     face = makeHalfSpace(name, kGround, n, offset);
   }

@@ -169,11 +169,17 @@ void readSimulation(const TomlReader& s, Model& m) {
   m.timeStep = s.quantity("time_step", dim::time);
   m.outputInterval = s.quantity("output_interval", dim::time, 10 * m.timeStep);
   m.gravity = s.vector("gravity", dim::acceleration, Vec3(0, -9.81, 0));
+  // 100 m/s^2 [U: ten times the Earth's; gravity is the standing or seated load, crash pulses
+  // are [pulse] tables]. A finite but huge field (1e308) overflowed inside ODE's step, before any
+  // check of legsim could see it, and aborted in dxNormalize4 (a fuzz finding).
+  if (!(m.gravity.stableNorm() <= 100.0))
+    s.fail("gravity", "expected at most 100 m/s^2 in magnitude (the Earth's is 9.81)");
   m.energyTolerance = s.number("energy_tolerance", 0.25);
   // The balance error allowed, as a fraction of the energy scale: above 10 [U: 40 times the
   // default] the check is switched off in effect.
   if (m.energyTolerance <= 0 || m.energyTolerance > 10)
-    s.fail("energy_tolerance", "must be positive and at most 10 (a fraction of the energy scale), e.g. 0.25");
+    s.fail("energy_tolerance",
+           "must be positive and at most 10 (a fraction of the energy scale), e.g. 0.25");
   // 10 s [U: the shipped scenarios run 30-600 ms; an impact is over well within a second, and a
   // longer run is most likely a unit slip (s for ms) that would run for hours].
   if (m.endTime <= 0 || m.endTime > 10.0)
@@ -313,9 +319,7 @@ void readFixtures(const TomlReader& root, Model& m) {
          usesAxis = kind == "slider" || kind == "hinge";
     if (usesPoint) s.p_W = b.p_WB + b.R_WB * f.vector("point", dim::length, Vec3::Zero());
     if (usesAxis) {
-      Vec3 axis = f.vector("axis", dim::none);
-      if (axis.norm() < 1e-9) f.fail("axis", "must not be zero");
-      s.axis_W = b.R_WB * axis.normalized();
+      s.axis_W = b.R_WB * f.direction("axis");
     }
     m.fixtures.push_back(s);
   }
@@ -358,9 +362,7 @@ void readSurfaces(const TomlReader& root, Model& m, LowerLimbShapes& shapes) {
     for (const auto& c : m.frictionContacts)
       if (c.b.name == name)
         p.fail("name", "\"" + name + "\" names another surface (or the ground)");
-    Vec3 n = p.vector("normal", dim::none);
-    if (n.norm() < 1e-9) p.fail("normal", "must not be zero");
-    n.normalize();
+    const Vec3 n = p.direction("normal");
     const std::vector<CollisionShape> soles = platedSoles(p, shapes);
     double offset;
     if (p.boolean("touch_soles", false)) {
@@ -443,17 +445,28 @@ void checkPathHitsLeg(const TomlReader& t, const Model& m, const LowerLimbShapes
                   "\"): expected an aim point on the leg (an aim_point offset of a few cm)");
 }
 
+// An impactor's dimensions, m: 1 mm to 10 m [U: the shipped faces measure 20 mm to 0.6 m]. Below,
+// the inertia underflowed to zero (1e-308 mm: an internal assertion instead of an input error,
+// a fuzz finding); above, it overflows.
+constexpr double kMinImpactorSize = 1e-3, kMaxImpactorSize = 10.0;
+
+double impactorSize(const TomlReader& t, const std::string& key) {
+  const double v = t.quantity(key, dim::length);
+  if (!(v >= kMinImpactorSize && v <= kMaxImpactorSize)) t.fail(key, "must be in [1 mm, 10 m]");
+  return v;
+}
+
 void readImpactors(const TomlReader& root, Model& m, const LowerLimbShapes& shapes) {
   for (const auto& t : root.arrayOfTables("impactors")) {
     std::string name = t.string("name", "impactor");
     double mass = t.quantity("mass", dim::mass);
-    // 10 t [U: ten times a car's mass; legform impactors weigh 6.25-13.4 kg (EEVC WG17, TRL)].
-    if (mass <= 0 || mass > 1e4)
-      t.fail("mass", "must be positive and at most 10 t, e.g. \"6.25 kg\"");
+    // 0.1 kg to 10 t [U: ten times a car's mass; legform impactors weigh 6.25-13.4 kg (EEVC WG17,
+    // TRL), the lightest shipped impactor 1 kg]. A mass of 1e-308 kg overflowed ODE's step and
+    // aborted it in dxNormalize4 (a fuzz finding).
+    if (!(mass >= 0.1 && mass <= 1e4))
+      t.fail("mass", "must be positive: at least 0.1 kg and at most 10 t, e.g. \"6.25 kg\"");
     std::string shape = t.choice("shape", {"capsule", "box", "sphere"}, "capsule");
-    Vec3 dir = t.vector("direction", dim::none);
-    if (dir.norm() < 1e-9) t.fail("direction", "must not be zero");
-    dir.normalize();
+    const Vec3 dir = t.direction("direction");
     for (const auto& b : m.bodies)
       if (b.name == name) t.fail("name", "\"" + name + "\" is already a body of the model");
     const bool intrudes = t.has("intrusion");
@@ -469,12 +482,10 @@ void readImpactors(const TomlReader& root, Model& m, const LowerLimbShapes& shap
     if (shape == "capsule") {
       // A cylindrical face with rounded ends; `length` is the straight part. Inertia: a solid
       // cylinder of that length (the impactor's rotation hardly matters; its mass does).
-      double r = t.quantity("radius", dim::length), len = t.quantity("length", dim::length);
-      if (r <= 0) t.fail("radius", "must be positive");
-      if (len < 0) t.fail("length", "must be >= 0 (the straight part of the capsule)");
-      Vec3 axis = t.vector("axis", dim::none);
-      if (axis.norm() < 1e-9) t.fail("axis", "must not be zero");
-      axis.normalize();
+      double r = impactorSize(t, "radius"), len = t.quantity("length", dim::length);
+      if (!(len >= 0 && len <= kMaxImpactorSize))
+        t.fail("length", "must be in [0, 10 m] (the straight part of the capsule)");
+      const Vec3 axis = t.direction("axis");
       Mat3 R = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), axis).toRotationMatrix();
       s = makeCapsule(name + ".face", index, -0.5 * len * axis, 0.5 * len * axis, r);
       Vec3 I(mass * (3 * r * r + len * len) / 12, mass * (3 * r * r + len * len) / 12,
@@ -482,7 +493,8 @@ void readImpactors(const TomlReader& root, Model& m, const LowerLimbShapes& shap
       b.inertia.I_Com = R * Mat3(I.asDiagonal()) * R.transpose();
     } else if (shape == "box") {
       Vec3 size = t.vector("size", dim::length);
-      if (size.minCoeff() <= 0) t.fail("size", "all three edges must be positive");
+      if (!(size.minCoeff() >= kMinImpactorSize && size.maxCoeff() <= kMaxImpactorSize))
+        t.fail("size", "all three edges must be in [1 mm, 10 m]");
       // Cardan z, x, y of the box's edges in the world, as a seat box: a knee bolster whose face
       // is inclined (the lower instrument panel faces rearward and down).
       const Mat3 R = rotationZXY(t.vector("orientation", dim::angle, Vec3::Zero()));
@@ -491,8 +503,7 @@ void readImpactors(const TomlReader& root, Model& m, const LowerLimbShapes& shap
       Mat3 I_S = (mass / 12 * Vec3(sq.y() + sq.z(), sq.x() + sq.z(), sq.x() + sq.y())).asDiagonal();
       b.inertia.I_Com = R * I_S * R.transpose();
     } else {
-      double r = t.quantity("radius", dim::length);
-      if (r <= 0) t.fail("radius", "must be positive");
+      double r = impactorSize(t, "radius");
       s = makeSphere(name + ".face", index, Vec3::Zero(), r);
       b.inertia.I_Com = Mat3::Identity() * (0.4 * mass * r * r);
     }

@@ -135,6 +135,16 @@ Vec3 TomlReader::vector(const std::string& key, const Dimension& d, const Vec3& 
   return has(key) ? vector(key, d) : (used_->insert(key), fallback);
 }
 
+Vec3 TomlReader::direction(const std::string& key) const {
+  const Vec3 v = vector(key, dim::none);
+  if (v.stableNorm() < 1e-9) fail(key, "must not be zero");
+  return v.stableNormalized();
+}
+
+Vec3 TomlReader::direction(const std::string& key, const Vec3& fallback) const {
+  return has(key) ? direction(key) : (used_->insert(key), fallback.normalized());
+}
+
 double TomlReader::number(const std::string& key) const {
   const toml::node* n = node(key);
   if (!n) fail(key, "missing key: expected a number");

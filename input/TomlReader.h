@@ -31,6 +31,11 @@ class TomlReader {
   double quantity(const std::string& key, const Dimension& d, double fallback) const;
   Vec3 vector(const std::string& key, const Dimension& d) const;
   Vec3 vector(const std::string& key, const Dimension& d, const Vec3& fallback) const;
+  // A direction: three numbers without a unit, of any length but zero, returned as a unit vector.
+  // Normalised without overflow: "0 -1e308 0" is the unit y (its plain norm is inf; the zero
+  // vector it gave made ODE abort in dxNormalize3, found by the fuzzer, docs/fuzzing.md).
+  Vec3 direction(const std::string& key) const;
+  Vec3 direction(const std::string& key, const Vec3& fallback) const;
   // A list of quantities with one unit: "0 10 20 40 mm".
   std::vector<double> list(const std::string& key, const Dimension& d) const;
   double number(const std::string& key, double fallback) const;  // dimensionless

@@ -103,8 +103,9 @@ void readVehicle(const TomlReader& t, Model& m, const LowerLimbShapes& shapes,
   if (speed < 0) t.fail("speed", "must be >= 0 (the direction gives the sense)");
   Vec3 dir = t.vector("direction", dim::none, Vec3(0, 0, -1));
   dir.y() = 0.0;  // the vehicle drives on the ground
-  if (dir.norm() < 1e-9) t.fail("direction", "must have a horizontal component");
-  dir.normalize();
+  // Without overflow (TomlReader::direction): a component of 1e308 is a direction, not inf.
+  if (dir.stableNorm() < 1e-9) t.fail("direction", "must have a horizontal component");
+  dir = dir.stableNormalized();
   double width = t.quantity("width", dim::length, 1.6);
   if (width <= 0) t.fail("width", "must be positive");
   double gap = t.quantity("gap", dim::length, 1e-3);

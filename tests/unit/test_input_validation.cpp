@@ -69,6 +69,34 @@ TEST(InputValidation, NonFiniteQuantitiesAreRefusedByTheReader) {
       << e;
 }
 
+// A direction of any finite length is a direction: "0 0 1e308" has a plain norm of inf, and the
+// zero vector it normalised to made ODE abort (a fuzz finding, tests/fuzz/regressions). A
+// direction too short to have one is refused.
+TEST(InputValidation, DirectionsAreNormalisedWithoutOverflow) {
+  EXPECT_EQ(errorOf(base(), {"impactors[0].direction=\"0 0 1e308\""}), "");
+  expectRefused(errorOf(base(), {"impactors[0].direction=\"0 0 1e-12\""}),
+                "impactors[0].direction", "must not be zero");
+}
+
+// Gravity is bounded: a finite but huge field overflowed inside ODE's step, where no check of
+// legsim sees it, and ODE aborted (a fuzz finding, tests/fuzz/regressions).
+TEST(InputValidation, GravityIsBounded) {
+  expectRefused(errorOf(base(), {"simulation.gravity=\"0 -9.81 1e308 m/s^2\""}),
+                "simulation.gravity", "expected at most 100 m/s^2");
+  EXPECT_EQ(errorOf(base(), {"simulation.gravity=\"0 0 0 m/s^2\""}), "");
+}
+
+// An impactor's mass and size have lower bounds as well: 1e-308 kg overflowed ODE's step and
+// 1e-308 mm gave an inertia of zero (fuzz findings, tests/fuzz/regressions).
+TEST(InputValidation, ImpactorMassAndSizeHaveLowerBounds) {
+  expectRefused(errorOf(base(), {"impactors[0].mass=\"1e-308 kg\""}), "impactors[0].mass",
+                "at least 0.1 kg");
+  expectRefused(errorOf(base(), {"impactors[0].radius=\"1e-308 mm\""}), "impactors[0].radius",
+                "must be in [1 mm, 10 m]");
+  expectRefused(errorOf(base(), {"impactors[0].length=\"1e300 mm\""}), "impactors[0].length",
+                "must be in [0, 10 m]");
+}
+
 TEST(InputValidation, NonFiniteBareNumbersAreRefused) {
   for (const char* v : {"nan", "inf", "-inf"}) {
     expectRefused(errorOf(base(), {std::string("simulation.energy_tolerance=") + v}),
