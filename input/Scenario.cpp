@@ -232,7 +232,11 @@ LowerLimbOptions readModel(const TomlReader& r, const TomlReader& posture) {
   LowerLimbOptions o;
   o.bodyMass = r.quantity("body_mass", dim::mass, 77.0);
   o.stature = r.quantity("stature", dim::length, 1.75);
-  if (o.bodyMass <= 0) r.fail("body_mass", "must be positive");
+  // 20-250 kg [U: a child to the heaviest adults; the de Leva 1996 fractions are adults']. An
+  // unbounded mass (1e308 kg) overflowed the segment density and hit an internal assertion
+  // (a fuzz finding, docs/fuzzing.md).
+  if (!(o.bodyMass >= 20.0 && o.bodyMass <= 250.0))
+    r.fail("body_mass", "must be positive: expected between 20 kg and 250 kg");
   if (o.stature < 1.0 || o.stature > 2.2) r.fail("stature", "expected between 1.0 m and 2.2 m");
   std::string legs = r.choice("legs", {"both", "right", "left"}, "both");
   o.right = legs != "left";

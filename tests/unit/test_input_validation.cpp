@@ -74,8 +74,8 @@ TEST(InputValidation, NonFiniteQuantitiesAreRefusedByTheReader) {
 // direction too short to have one is refused.
 TEST(InputValidation, DirectionsAreNormalisedWithoutOverflow) {
   EXPECT_EQ(errorOf(base(), {"impactors[0].direction=\"0 0 1e308\""}), "");
-  expectRefused(errorOf(base(), {"impactors[0].direction=\"0 0 1e-12\""}),
-                "impactors[0].direction", "must not be zero");
+  expectRefused(errorOf(base(), {"impactors[0].direction=\"0 0 1e-12\""}), "impactors[0].direction",
+                "must not be zero");
 }
 
 // Gravity is bounded: a finite but huge field overflowed inside ODE's step, where no check of
@@ -95,6 +95,9 @@ TEST(InputValidation, ImpactorMassAndSizeHaveLowerBounds) {
                 "must be in [1 mm, 10 m]");
   expectRefused(errorOf(base(), {"impactors[0].length=\"1e300 mm\""}), "impactors[0].length",
                 "must be in [0, 10 m]");
+  // The body mass too: 1e308 kg overflowed the segment densities.
+  expectRefused(errorOf(base(), {"model.body_mass=\"1e308 kg\""}), "model.body_mass",
+                "between 20 kg and 250 kg");
 }
 
 TEST(InputValidation, NonFiniteBareNumbersAreRefused) {
