@@ -35,7 +35,10 @@ void readPedal(const TomlReader& t, Model& m, const LowerLimbShapes& shapes, dou
   s.damping = t.quantity("damping", dim::damping, 0.0);
   if (s.damping < 0) t.fail("damping", "must be >= 0");
   const double mass = t.quantity("mass", dim::mass, 1.0);
-  if (mass <= 0) t.fail("mass", "must be positive");
+  // 0.1-100 kg [U: a pad and its arm weigh about 1 kg]. 1e-308 kg passed `mass <= 0`, and its
+  // inverse mass overflowed ODE's step (dxNormalize4; a fuzz finding, docs/fuzzing.md).
+  if (!(mass >= 0.1 && mass <= 100.0))
+    t.fail("mass", "must be positive: expected between 0.1 kg and 100 kg");
   const double mu = t.number("friction");
   if (mu < 0) t.fail("friction", "must be >= 0");
   // Defaults as a sole on a plate (input/Scenario.cpp, readSurfaces): a shoe sole on a hard face.

@@ -95,7 +95,10 @@ TEST(InputValidation, ImpactorMassAndSizeHaveLowerBounds) {
                 "must be in [1 mm, 10 m]");
   expectRefused(errorOf(base(), {"impactors[0].length=\"1e300 mm\""}), "impactors[0].length",
                 "must be in [0, 10 m]");
-  // The body mass too: 1e308 kg overflowed the segment densities.
+  // The pedal's and the body's masses too: 1e-308 kg overflowed ODE's step, 1e308 kg the
+  // segment densities.
+  expectRefused(errorOf(scenario("seated_driver_sled_rest.toml"), {"pedal.mass=\"1e-308 kg\""}),
+                "pedal.mass", "between 0.1 kg and 100 kg");
   expectRefused(errorOf(base(), {"model.body_mass=\"1e308 kg\""}), "model.body_mass",
                 "between 20 kg and 250 kg");
 }
