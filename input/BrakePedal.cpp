@@ -28,16 +28,17 @@ void readPedal(const TomlReader& t, Model& m, const LowerLimbShapes& shapes, dou
   if (m.findBody(s.name) != -2) t.fail("name", "\"" + s.name + "\" is already a body's name");
   const std::string side = t.choice("leg", {"right", "left"}, "right");
   const auto soles = forefootSoles(t, shapes, side);
-  Vec3 n = t.vector("normal", dim::none);
-  if (n.norm() < 1e-9) t.fail("normal", "must not be zero");
-  n.normalize();
+  const Vec3 n = t.direction("normal");
   s.travel_W = -n;
   s.stiffness = t.quantity("stiffness", dim::stiffness);
   if (s.stiffness <= 0) t.fail("stiffness", "must be positive");
   s.damping = t.quantity("damping", dim::damping, 0.0);
   if (s.damping < 0) t.fail("damping", "must be >= 0");
   const double mass = t.quantity("mass", dim::mass, 1.0);
-  if (mass <= 0) t.fail("mass", "must be positive");
+  // 0.1-100 kg [U: a pad and its arm weigh about 1 kg]. 1e-308 kg passed `mass <= 0`, and its
+  // inverse mass overflowed ODE's step (dxNormalize4; a fuzz finding, docs/fuzzing.md).
+  if (!(mass >= 0.1 && mass <= 100.0))
+    t.fail("mass", "must be positive: expected between 0.1 kg and 100 kg");
   const double mu = t.number("friction");
   if (mu < 0) t.fail("friction", "must be >= 0");
   // Defaults as a sole on a plate (input/Scenario.cpp, readSurfaces): a shoe sole on a hard face.
