@@ -285,6 +285,16 @@ LowerLimbOptions readModel(const TomlReader& r, const TomlReader& posture) {
 
 // [[loads]]: constant forces on bodies. Read before the surfaces, so that standing on the ground
 // can start with the soles carrying them.
+// A load's or a fixture's `point`, body frame, m (the origin by default): within 10 m of the
+// body's origin [U: the bodies measure under 1 m]. At 1e305 m a hinge's anchor overflowed inside
+// ODE's step (dxNormalize4; a fuzz finding, docs/fuzzing.md).
+Vec3 bodyPoint(const TomlReader& t) {
+  const Vec3 p = t.vector("point", dim::length, Vec3::Zero());
+  if (!(p.stableNorm() <= 10.0))
+    t.fail("point", "expected a point within 10 m of the body's origin");
+  return p;
+}
+
 void readLoads(const TomlReader& root, Model& m) {
   for (const auto& l : root.arrayOfTables("loads")) {
     AppliedLoadSpec s;
@@ -293,7 +303,7 @@ void readLoads(const TomlReader& root, Model& m) {
     for (const auto& e : m.elements)
       if (e->name() == s.name)
         l.fail("name", "\"" + s.name + "\" names another load or element too; give each a name");
-    s.p_B = l.vector("point", dim::length, Vec3::Zero());
+    s.p_B = bodyPoint(l);
     s.force = l.vector("force", dim::force);
     s.followsBody = l.choice("frame", {"world", "body"}, "world") == "body";
     m.elements.push_back(std::make_unique<AppliedLoad>(s));
@@ -321,7 +331,7 @@ void readFixtures(const TomlReader& root, Model& m) {
     // point. Points and axes are in the body frame.
     bool usesPoint = kind == "pin" || kind == "hinge",
          usesAxis = kind == "slider" || kind == "hinge";
-    if (usesPoint) s.p_W = b.p_WB + b.R_WB * f.vector("point", dim::length, Vec3::Zero());
+    if (usesPoint) s.p_W = b.p_WB + b.R_WB * bodyPoint(f);
     if (usesAxis) {
       s.axis_W = b.R_WB * f.direction("axis");
     }

@@ -99,6 +99,10 @@ TEST(InputValidation, ImpactorMassAndSizeHaveLowerBounds) {
   // segment densities.
   expectRefused(errorOf(scenario("seated_driver_sled_rest.toml"), {"pedal.mass=\"1e-308 kg\""}),
                 "pedal.mass", "between 0.1 kg and 100 kg");
+  // A fixture's point: 1e305 m away, the hinge overflowed inside ODE.
+  expectRefused(errorOf(scenario("emergency_braking_still_vehicle.toml"),
+                        {"fixtures[1].point=\"-1e308 0 0 mm\""}),
+                "fixtures[1].point", "within 10 m");
   expectRefused(errorOf(base(), {"model.body_mass=\"1e308 kg\""}), "model.body_mass",
                 "between 20 kg and 250 kg");
 }
