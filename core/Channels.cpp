@@ -13,7 +13,6 @@ int ChannelRecorder::add(const std::vector<ChannelSpec>& specs) {
     specs_.push_back(s);
     values_.push_back(0.0);
     peaks_.push_back({});
-    runPeaks_.push_back({});
   }
   return first;
 }
@@ -46,16 +45,15 @@ void updatePeak(ChannelPeak& p, double v, double t) {
 }  // namespace
 
 void ChannelRecorder::updatePeaks(double t) {
-  for (size_t i = 0; i < values_.size(); ++i) {
-    updatePeak(runPeaks_[i], values_[i], t);
-    if (!windowClosed_) updatePeak(peaks_[i], values_[i], t);
-  }
+  std::vector<ChannelPeak>& open = windowClosed_ ? runPeaks_ : peaks_;
+  for (size_t i = 0; i < values_.size(); ++i) updatePeak(open[i], values_[i], t);
   if (kept_.empty()) return;
   historyTimes_.push_back(t);
   for (int c : kept_) histories_[c].push_back(values_[c]);
 }
 
 void ChannelRecorder::closeWindow(double t) {
+  runPeaks_ = peaks_;
   windowClosed_ = true;
   windowEnd_ = t;
   windowSamples_ = historyTimes_.size();

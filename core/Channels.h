@@ -31,7 +31,7 @@ class ChannelRecorder {
   const std::vector<double>& currentValues() const { return values_; }
   // Peak within the evaluation window (the whole run until closeWindow), and over the whole run.
   const ChannelPeak& peak(int i) const { return peaks_[i]; }
-  const ChannelPeak& runPeak(int i) const { return runPeaks_[i]; }
+  const ChannelPeak& runPeak(int i) const { return windowClosed_ ? runPeaks_[i] : peaks_[i]; }
   // After the sample at time t: later samples count for runPeak only, and the kept histories'
   // samples up to now are the window's (windowSamples).
   void closeWindow(double t);
@@ -56,6 +56,8 @@ class ChannelRecorder {
  private:
   std::vector<ChannelSpec> specs_;
   std::vector<double> values_;
+  // While the window is open both peaks are the same, so only peaks_ is kept; closeWindow copies
+  // it to runPeaks_, which alone is updated afterwards.
   std::vector<ChannelPeak> peaks_, runPeaks_;
   bool windowClosed_ = false;
   double windowEnd_ = 0.0;

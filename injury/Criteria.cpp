@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 #include "core/Math.h"
 #include "injury/CfcFilter.h"
@@ -52,12 +53,25 @@ double sampleRate(const ChannelRecorder& rec) {
   return t.size() < 3 ? 0.0 : (static_cast<double>(t.size()) - 1.0) / (t.back() - t.front());
 }
 
-Signal filtered(const ChannelRecorder& rec, const std::string& name) {
-  const auto& h = rec.history(rec.find(name));
-  double rate = sampleRate(rec);
-  if (h.size() != rec.historyTimes().size() || rate < 10.0 * kCfc) return {};  // criteriaNote
-  return {cfcFilter(h, rate, kCfc), true};
-}
+// The CFC 600 filtered channels, each filtered once however many criteria and spans read it.
+class FilteredSignals {
+ public:
+  explicit FilteredSignals(const ChannelRecorder& rec) : rec_(rec) {}
+  const ChannelRecorder& recorder() const { return rec_; }
+  const Signal& operator()(const std::string& name) {
+    auto [it, added] = cache_.try_emplace(name);
+    if (!added) return it->second;
+    const auto& h = rec_.history(rec_.find(name));
+    const double rate = sampleRate(rec_);
+    if (h.size() == rec_.historyTimes().size() && rate >= 10.0 * kCfc)  // else: criteriaNote
+      it->second = {cfcFilter(h, rate, kCfc), true};
+    return it->second;
+  }
+
+ private:
+  const ChannelRecorder& rec_;
+  std::map<std::string, Signal> cache_;
+};
 
 // Largest value among the first n samples and its sample index.
 std::pair<double, size_t> peakOf(const std::vector<double>& v, size_t n, bool smallest = false) {
@@ -69,8 +83,9 @@ std::pair<double, size_t> peakOf(const std::vector<double>& v, size_t n, bool sm
 
 // Resultant bending moment at each shaft section (CFC 600): its peak, and its value when the femur
 // axial force (upper section, either sign) is largest; then the largest peak over the sections.
-void femurBending(const ChannelRecorder& rec, const std::string& leg,
+void femurBending(FilteredSignals& filtered, const std::string& leg,
                   const std::vector<double>& axial, size_t n, std::vector<Criterion>& out) {
+  const ChannelRecorder& rec = filtered.recorder();
   const auto& t = rec.historyTimes();
   size_t kAxial = 0;
   for (size_t i = 1; i < std::min(n, axial.size()); ++i)
@@ -79,7 +94,7 @@ void femurBending(const ChannelRecorder& rec, const std::string& leg,
   for (int k = 1; k <= kFemurSections; ++k) {
     std::string base = femurSection(leg, k);
     if (rec.find(base + ".bending_moment") < 0) return;
-    Signal m = filtered(rec, base + ".bending_moment");
+    const Signal& m = filtered(base + ".bending_moment");
     if (!m.ok) return;
     auto [peak, i] = peakOf(m.v, n);
     std::string where = "section " + std::to_string(k) + " of " + std::to_string(kFemurSections) +
@@ -112,8 +127,11 @@ std::string criteriaNote(const ChannelRecorder& rec) {
   return text;
 }
 
-std::vector<Criterion> evaluateCriteria(const ChannelRecorder& rec,
-                                        const std::vector<std::string>& legs, CriteriaSpan span) {
+namespace {
+
+std::vector<Criterion> evaluate(FilteredSignals& filtered, const std::vector<std::string>& legs,
+                                CriteriaSpan span) {
+  const ChannelRecorder& rec = filtered.recorder();
   std::vector<Criterion> out;
   const auto& t = rec.historyTimes();
   const bool window = span == CriteriaSpan::Window;
@@ -121,7 +139,7 @@ std::vector<Criterion> evaluateCriteria(const ChannelRecorder& rec,
   for (const auto& leg : legs) {
     for (const char* section : {"tibia.upper", "tibia.lower"}) {
       std::string base = leg + section;
-      Signal m = filtered(rec, base + ".bending_moment"), f = filtered(rec, base + ".axial_force");
+      const Signal &m = filtered(base + ".bending_moment"), &f = filtered(base + ".axial_force");
       if (!m.ok || !f.ok) continue;
       for (const auto& c : {kTibiaIndexRevised, kTibiaIndexMertz}) {
         auto [peak, k] = peakOf(tibiaIndex(m.v, f.v, c), n);
@@ -177,14 +195,14 @@ std::vector<Criterion> evaluateCriteria(const ChannelRecorder& rec,
         {"femur.lower", 0.0, "resultant femur bending moment, CFC 600"},
     };
     for (const SectionPeak& sp : kSections) {
-      Signal m = filtered(rec, leg + sp.section + ".bending_moment");
+      const Signal& m = filtered(leg + sp.section + ".bending_moment");
       if (!m.ok) continue;
       auto [peak, k] = peakOf(m.v, n);
       out.push_back(
           {leg + sp.section + ".bending_moment_peak", peak, t[k], "N*m", sp.limit, sp.source});
     }
-    Signal femur = filtered(rec, leg + "femur.upper.axial_force");
-    if (femur.ok) femurBending(rec, leg, femur.v, n, out);
+    const Signal& femur = filtered(leg + "femur.upper.axial_force");
+    if (femur.ok) femurBending(filtered, leg, femur.v, n, out);
     if (femur.ok) {
       auto [compression, k] = peakOf(femur.v, n, true);  // J211: compression is negative
       double kn = std::max(0.0, -compression) / 1000.0;
@@ -200,9 +218,18 @@ std::vector<Criterion> evaluateCriteria(const ChannelRecorder& rec,
   return out;
 }
 
+}  // namespace
+
+std::vector<Criterion> evaluateCriteria(const ChannelRecorder& rec,
+                                        const std::vector<std::string>& legs, CriteriaSpan span) {
+  FilteredSignals filtered(rec);
+  return evaluate(filtered, legs, span);
+}
+
 RunCriteria evaluateRunCriteria(const ChannelRecorder& rec, const std::vector<std::string>& legs) {
-  return {evaluateCriteria(rec, legs, CriteriaSpan::Window),
-          evaluateCriteria(rec, legs, CriteriaSpan::WholeRun)};
+  FilteredSignals filtered(rec);  // both spans read the same filtered signals
+  return {evaluate(filtered, legs, CriteriaSpan::Window),
+          evaluate(filtered, legs, CriteriaSpan::WholeRun)};
 }
 
 }  // namespace legsim

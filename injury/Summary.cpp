@@ -25,10 +25,6 @@ Peak largestMagnitude(const ChannelPeak& p) {
 
 using nlohmann::json;
 
-bool endsWith(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 // Per FE bone region (channels <region>.max_von_mises etc., substructures/ShaftSubstructure.h):
 // peak von Mises stress, peak plastic strain, eroded elements at the end, and the fractures
 // (eroded elements, where and when).
@@ -37,7 +33,7 @@ json boneRegions(const ChannelRecorder& rec, std::map<std::string, json>& fractu
   const std::string key = ".max_von_mises";
   for (int c = 0; c < rec.size(); ++c) {
     const std::string& name = rec.spec(c).name;
-    if (!endsWith(name, key)) continue;
+    if (!name.ends_with(key)) continue;
     std::string region = name.substr(0, name.size() - key.size());
     auto peakOf = [&](const std::string& suffix) { return rec.peak(rec.find(region + suffix)); };
     json f = fractures.count(region) ? fractures[region] : json::array();
@@ -193,7 +189,7 @@ std::string summaryTable(const Simulation& sim, const RunStatus& status,
   }
   for (int c = 0; c < rec.size(); ++c) {
     const auto& name = rec.spec(c).name;
-    if (!endsWith(name, ".force") || name.find("knee.") != std::string::npos) continue;
+    if (!name.ends_with(".force") || name.find("knee.") != std::string::npos) continue;
     bool ligament = false;
     for (const char* l : {".ACL.", ".PCL.", ".MCL.", ".LCL."})
       if (name.find(l) != std::string::npos) ligament = true;

@@ -6,10 +6,6 @@
 namespace legsim {
 namespace {
 
-bool endsWith(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 // The failures that end the impact phase: a knee ligament of either leg whose every fibre has
 // failed (its `.failed_fibres` channel, which the FE knee fibres supersede while active), the first
 // eroded element of an FE bone region, and a rigid long bone's glued section that broke (ADR 0022).
@@ -19,7 +15,7 @@ std::vector<EvaluationWindowSpec::Failure> structuralFailures(const Model& m) {
     if (const auto* lig = dynamic_cast<const Ligament*>(e.get())) {
       bool knee = false;
       for (const char* name : {".ACL", ".PCL", ".MCL", ".LCL"})
-        knee = knee || endsWith(lig->name(), name);
+        knee = knee || lig->name().ends_with(name);
       if (!knee) continue;
       const size_t n = lig->fibres().size();
       out.push_back({lig->name() + ".failed_fibres", static_cast<double>(n),

@@ -40,16 +40,18 @@ const std::vector<std::pair<std::string, std::string>> kCriteria = {
     {"ACL.elongation_peak", "m"},
     {"PCL.elongation_peak", "m"}};
 
-// Channel peaks per leg and ligament: the channel's suffix, the column's suffix, unit, and
-// whether the peak time and the whole-run peak get columns. Failed fibres are counted over the
-// whole run (an outcome, not a peak).
+// Channel peaks per leg and ligament: the channel's suffix, the column's suffix, unit, and how
+// it is read: over the window with its time and whole-run value, over the window alone, or over
+// the whole run (failed fibres: an outcome, not a peak).
+enum class PeakColumns { TimedWindow, Window, WholeRun };
 struct LigamentPeak {
   const char *channel, *column, *unit;
-  bool timed;
+  PeakColumns read;
 };
-const LigamentPeak kLigamentPeaks[] = {{"force", "force_peak", "N", true},
-                                       {"max_strain", "strain_peak", "1", false},
-                                       {"failed_fibres", "failed_fibres", "1", false}};
+const LigamentPeak kLigamentPeaks[] = {
+    {"force", "force_peak", "N", PeakColumns::TimedWindow},
+    {"max_strain", "strain_peak", "1", PeakColumns::Window},
+    {"failed_fibres", "failed_fibres", "1", PeakColumns::WholeRun}};
 
 // With a step check (SweepSpec::stepCheckTolerance), after the summary columns.
 const char* const kStepCheckColumns[] = {"step_check.compared [1]", "step_check.flagged [1]",
@@ -76,7 +78,7 @@ std::vector<std::string> makeSummaryColumns() {
     for (const char* lig : kLigaments)
       for (const auto& p : kLigamentPeaks) {
         const std::string name = leg + lig + "." + p.column;
-        if (p.timed)
+        if (p.read == PeakColumns::TimedWindow)
           addTimedColumns(out, name, p.unit);
         else
           out.push_back(name + " [" + p.unit + "]");
@@ -98,11 +100,11 @@ std::string number(double v) {
 }
 
 // The summary cells ("" for a measure the model does not have, e.g. the left leg).
-std::vector<std::string> summarise(const Simulation& sim) {
+std::vector<std::string> summarise(const Simulation& sim, const RunCriteria& criteria) {
   const ChannelRecorder& rec = sim.recorder();
   std::map<std::string, Criterion> window, whole;
-  for (auto& c : evaluateCriteria(rec, kLegs, CriteriaSpan::Window)) window[c.name] = c;
-  for (auto& c : evaluateCriteria(rec, kLegs, CriteriaSpan::WholeRun)) whole[c.name] = c;
+  for (auto& c : criteria.window) window[c.name] = c;
+  for (auto& c : criteria.wholeRun) whole[c.name] = c;
   const std::vector<ElementEvent> events = sim.events();
   std::vector<std::string> out;
   auto cells = [&](bool present, double value, double time, double wholeRun) {
@@ -120,13 +122,14 @@ std::vector<std::string> summarise(const Simulation& sim) {
     for (const char* lig : kLigaments)
       for (const auto& p : kLigamentPeaks) {
         const int c = rec.find(leg + lig + "." + p.channel);
-        if (p.timed)
+        if (p.read == PeakColumns::TimedWindow)
           cells(c >= 0, c >= 0 ? rec.peak(c).maxValue : 0, c >= 0 ? rec.peak(c).maxTime : 0,
                 c >= 0 ? rec.runPeak(c).maxValue : 0);
-        else if (std::string(p.channel) == "failed_fibres")
-          out.push_back(c < 0 ? "" : number(rec.runPeak(c).maxValue));
+        else if (c < 0)
+          out.push_back("");
         else
-          out.push_back(c < 0 ? "" : number(rec.peak(c).maxValue));
+          out.push_back(
+              number((p.read == PeakColumns::WholeRun ? rec.runPeak(c) : rec.peak(c)).maxValue));
       }
     for (const char* shaft : kFeShafts) {
       const int c = rec.find(leg + shaft + ".fe.eroded_elements");
@@ -159,10 +162,11 @@ std::vector<std::string> summarise(const Simulation& sim) {
 }
 
 // The outputs a user reads (injury/StepRefinement.h), from a finished run.
-std::map<std::string, UserOutput> outputsOf(const Simulation& sim, bool completed) {
+std::map<std::string, UserOutput> outputsOf(const Simulation& sim, bool completed,
+                                            const RunCriteria& criteria) {
   RunStatus status;
   status.completed = completed;
-  return userOutputs(summaryJson(sim, status, evaluateRunCriteria(sim.recorder(), kLegs)));
+  return userOutputs(summaryJson(sim, status, criteria));
 }
 
 // The case again at half its step, against the run at its own step: how many outputs were
@@ -185,7 +189,7 @@ std::vector<std::string> stepCheck(const SweepSpec& spec, const SweepCase& c, do
     } catch (const DivergenceError& e) {
       note = std::string("half-step run: ") + e.what() + "; ";
     }
-    atHalf = outputsOf(sim, note.empty());
+    atHalf = outputsOf(sim, note.empty(), evaluateRunCriteria(sim.recorder(), kLegs));
   } catch (const std::exception& e) {
     return {"", "", "", std::string("half-step run: ") + e.what()};
   }
@@ -245,9 +249,10 @@ CaseRow runCase(const SweepSpec& spec, const SweepCase& c) {
     } catch (const DivergenceError& e) {
       status = "diverged", message = e.what();  // the measures up to then are kept, as in `run`
     }
-    summary = summarise(sim);
+    const RunCriteria criteria = evaluateRunCriteria(sim.recorder(), kLegs);
+    summary = summarise(sim, criteria);
     if (!check.empty())
-      check = stepCheck(spec, c, model->timeStep, outputsOf(sim, status == "completed"));
+      check = stepCheck(spec, c, model->timeStep, outputsOf(sim, status == "completed", criteria));
   } catch (const InputError& e) {
     status = "error", message = std::string("input error: ") + e.what();
   } catch (const std::exception& e) {
