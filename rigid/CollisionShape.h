@@ -20,6 +20,10 @@ struct CollisionShape {
   Mat3 R_BS = Mat3::Identity();  // shape axes in the body frame
   double boundingRadius = 0.0;   // m, around p_BS (infinite for half-spaces)
   std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  // Shapes with the same skin (>= 0) are pieces of one continuous surface, such as a leg's flesh
+  // capsules and knee sphere: a pad pressing several of them at once is compressed once
+  // (PaddedContact). -1: a surface of its own (cartilage, seat faces, soles).
+  int skin = -1;
 };
 
 CollisionShape makeSphere(std::string name, int body, const Vec3& centre, double radius);

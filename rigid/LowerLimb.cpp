@@ -479,6 +479,11 @@ class LegBuilder {
         makeCapsule(s_.prefix + "calf", tibia_[1], alongT(0.22), alongT(0.78), r(0.37)));
     shapes_.flesh.push_back(
         makeCapsule(s_.prefix + "ankle", tibia_[2], alongT(0.82), alongT(0.97), r(0.23)));
+    // The leg's flesh is one skin: a pad that presses the knee sphere and the upper-leg capsule
+    // at once is compressed once (ADR 0023). One skin per leg: a bumper striking both legs
+    // compresses its foam at each.
+    for (auto& shape : shapes_.flesh)
+      if (shape.name.starts_with(s_.prefix)) shape.skin = s_.z > 0 ? 0 : 1;
     if (!o_.foot) return;
     // Soles: the heel (two points 40 mm apart, representative of a 60-70 mm wide heel; one heel
     // point let the standing foot roll on the line to a metatarsal head) and the first and fifth

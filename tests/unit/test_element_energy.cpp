@@ -740,6 +740,46 @@ TEST(ElementEnergy, ContactFacesOnLegCapsule) {
   }
 }
 
+// A capsule face (a bumper across the leg) pressed into a leg whose skin is two pieces on two
+// bodies, a knee sphere on the femur and an upper-leg capsule on the tibia, overlapping where they
+// meet (ADR 0023), with the tibia sliding and turning under the femur: the pad is one compression
+// of the skin, so the hand-over between pieces must keep the balance. Elastic law: all the work
+// comes back; the damped foam with hysteresis: a dissipative cycle.
+EnergyTrace faceIntoTwoPieceSkin(const ContactLaw& law) {
+  RigidSystem sys(Vec3::Zero());
+  int impactor = sys.addBody("impactor", offsetBody(), Vec3(0, 0.2, 0), Mat3::Identity());
+  int femur = sys.addBody("femur", offsetBody(), Vec3::Zero(), Mat3::Identity());
+  int tibia = sys.addBody("tibia", offsetBody(), Vec3::Zero(), Mat3::Identity());
+  const double r = 0.05, face = 0.04;
+  CollisionShape knee = makeSphere("knee", femur, Vec3(0, 0, 0.03), r);
+  CollisionShape leg = makeCapsule("upper_leg", tibia, Vec3(0, 0, -0.02), Vec3(0, 0, -0.12), r);
+  knee.skin = leg.skin = 0;
+  PaddedContact pad("pad", makeCapsule("face", impactor, Vec3(-0.1, 0, 0), Vec3(0.1, 0, 0), face),
+                    {knee, leg}, law);
+  auto move = [&](double t) {
+    Smooth d = throughWaypoints({-0.002, 0.010, 0.004, 0.009, -0.002}, 0.01, t);
+    Smooth along = throughWaypoints({0.0, -0.03, 0.01, -0.05, 0.0}, 0.01, t);
+    Smooth slide = throughWaypoints({0.0, 0.004, -0.003, 0.006, 0.0}, 0.01, t);
+    prescribe(sys, impactor, Vec3(0, r + face - d.x, along.x), Mat3::Identity(),
+              Vec3(0, -d.rate, along.rate), Vec3::Zero());
+    prescribe(sys, femur, Vec3::Zero(), Mat3::Identity(), Vec3::Zero(), Vec3::Zero());
+    prescribe(sys, tibia, Vec3(0, slide.x, 0), Eigen::AngleAxisd(2.0 * t, Vec3::UnitX()).matrix(),
+              Vec3(0, slide.rate, 0), 2.0 * Vec3::UnitX());
+  };
+  return runPrescribed(sys, pad, move, 0.04);
+}
+
+TEST(ElementEnergy, PadOnOneSkinOfTwoPiecesElasticCycle) {
+  EnergyTrace tr = faceIntoTwoPieceSkin(powerLaw(0.0, 0.0));
+  expectBalanced(tr);
+  EXPECT_GT(tr.peakStored, 1.0);
+  EXPECT_NEAR(tr.work, 0.0, kTolerance * tr.scale);
+}
+
+TEST(ElementEnergy, PadOnOneSkinOfTwoPiecesDampedFoamCycle) {
+  expectDissipativeCycle(faceIntoTwoPieceSkin(foamTable(500.0)));
+}
+
 // --- Hill muscle ---
 
 // A pennate muscle with a tendon from a ground point to a body moving along y, active at 0.6: the

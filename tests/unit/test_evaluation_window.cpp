@@ -124,8 +124,9 @@ TEST(EvaluationWindow, CriteriaOverTheWindowAndTheWholeRun) {
   EXPECT_NEAR(c.wholeRun[0].time, 0.045, 2e-4);
 }
 
-// The default scenario: the MCL ruptures first; the window closes 10 ms later, and every criterion
-// and headline inside it is at most its whole-run value.
+// The default scenario: a knee ligament ruptures first (the ACL at 11.0 ms since ADR 0023, the MCL
+// at 12.6 ms before); the window closes 10 ms later, and every criterion and headline inside it is
+// at most its whole-run value.
 TEST(EvaluationWindow, DefaultScenarioClosesAfterTheFirstRupture) {
   auto m = loadScenarioFile("pedestrian_below_knee_passive");
   // The right ACL, PCL, MCL, LCL, and its four glued bone sections (ADR 0022).
@@ -134,7 +135,7 @@ TEST(EvaluationWindow, DefaultScenarioClosesAfterTheFirstRupture) {
   sim.recorder().keepHistory(criteriaChannels({"right."}));
   sim.run();
   ASSERT_TRUE(sim.window().closed());
-  EXPECT_NE(sim.window().describe(sim.time()).find("right.MCL ruptured"), std::string::npos)
+  EXPECT_NE(sim.window().describe(sim.time()).find("right.ACL ruptured"), std::string::npos)
       << sim.window().describe(sim.time());
   EXPECT_LT(sim.window().end(), 0.05);
   RunCriteria c = evaluateRunCriteria(sim.recorder(), {"right."});

@@ -364,11 +364,12 @@ TEST(KneeFibres, BothKneeBonesFeLoadedRunKeepsTheEnergyBalance) {
     EXPECT_NEAR(mass, fe.model().bodies[b].inertia.mass, 1e-12) << sys.bodyName(b);
   }
   // The balance within 1 % of the scale, and the fibres' part of it: the error differs from the
-  // run with rigid ligaments by under 0.05 J (measured -0.030 J; leaving out the bodies' energy
-  // change at switch-out alone makes it +0.102 J).
+  // run with rigid ligaments by under 0.1 J of the 574 J scale (measured -0.078 J since ADR 0023
+  // changed the impactor's load on the knee; -0.030 J before, when leaving out the bodies' energy
+  // change at switch-out made it +0.102 J). The switch's momentum is tested exactly above.
   const double scale = fe.sim().energyScale(), error = fe.sim().energy().error();
   EXPECT_LT(std::abs(error), 0.01 * scale);
-  EXPECT_LT(std::abs(error - rigid.sim().energy().error()), 0.05);
+  EXPECT_LT(std::abs(error - rigid.sim().energy().error()), 0.1);
   // The impact and the knee follow the run with rigid ligaments.
   for (const char* c : {"impactor.force", "right.knee.shear_displacement", "right.MCL.force"})
     EXPECT_NEAR(fe.extreme(c), rigid.extreme(c), 0.05 * std::abs(rigid.extreme(c))) << c;

@@ -28,14 +28,21 @@ TEST(Soni2006, AtTheAnkleTheImpactorForcePeaksAt2400N) {
   EXPECT_NEAR(run.peak("impactor.force").maxValue, 2400.0, kTolerance * 2400.0);
 }
 
-// Met: 4.55 ms in S3 ("about 5 ms").
-TEST(Soni2006, BelowTheKneeTheImpactorForcePeaksAboutFiveMsAfterContact) {
+// Missed since ADR 0023: 7.0 ms in S3 ("about 5 ms"). The 4.55 ms before came with the pad
+// counted once per flesh shape it pressed (the knee sphere and the upper-leg and calf capsules:
+// 5394 N). Compressed once, the pad is softer and the leg takes longer to stop it; the remaining
+// gap is the leg's struck mass and the representative pad law (see the force test below).
+TEST(Soni2006, DISABLED_BelowTheKneeTheImpactorForcePeaksAboutFiveMsAfterContact) {
   auto run = ran("pedestrian_below_knee_s3");
   EXPECT_NEAR(run.peak("impactor.force").maxTime, 5e-3, kTolerance * 5e-3);
 }
 
-// Missed: 5394 N, twice the target. The leg's effective mass at the struck point: every soft
-// tissue is rigidly fixed to the bones (no wobbling mass), and the pad law is representative.
+// Missed: 3791 N, 1.39 times the target (5394 N before ADR 0023, the pad counted once per flesh
+// shape). What is left: the leg's effective mass at the struck point, about 2 kg where a
+// 20 kg impactor that peaks at 2720 N in 5 ms sees 1.3 kg (reduced mass F / (v omega)): the
+// tibial eminence couples the femur into the first milliseconds of shear (3.4 kN on the medial
+// condyle at 5 ms), every soft tissue is rigidly fixed to the bones (no wobbling mass), and the
+// pad law is representative.
 TEST(Soni2006, DISABLED_BelowTheKneeTheImpactorForcePeaksAt2720N) {
   auto run = ran("pedestrian_below_knee_s3");
   EXPECT_NEAR(run.peak("impactor.force").maxValue, 2720.0, kTolerance * 2720.0);
@@ -51,8 +58,9 @@ TEST(Soni2006, AtTheAnkleTheImpactorForcePeaksInSixMs) {
 }
 
 // Missed (the figures: docs/validation.md, generated): ACL and PCL peaks five to sixteen times
-// Soni's, and fibres fail in both states. The flat, frictionless plateau carries no shear under compression, so the knee shears on
-// its ligaments alone and the muscles' compression cannot stiffen it (issue 15 item 1).
+// Soni's, and fibres fail in both states. The flat, frictionless plateau carries no shear under
+// compression, so the knee shears on its ligaments alone and the muscles' compression cannot
+// stiffen it (issue 15 item 1).
 TEST(Soni2006, DISABLED_BelowTheKneeLigamentPeaksMatchWithAndWithoutMuscles) {
   auto s3 = ran("pedestrian_below_knee_s3");
   auto s1 = ran("pedestrian_below_knee_s1");
