@@ -78,21 +78,36 @@ constexpr double kPatellaMassFraction = 0.0862 / 75.34;
 // Failure loads of the knee ligaments (tension to failure of the whole ligament), N:
 // ACL: Woo 1991, 2160 N (young specimens, tibia-ACL-femur along the ligament axis);
 // PCL: taken equal to the ACL (Kennedy 1976: the PCL is at least as strong as the ACL);
-// MCL: Wilson 2012, 799 N; LCL: Wilson 2012, 392 N.
-// The other structures (capsule, PFL, patellar tendon, patellofemoral ligaments) do not fail here.
+// LCL: Wilson 2012, 392 N.
+// The MCL fails in strain instead (kMclFailureStrain). The other structures (capsule, PFL,
+// patellar tendon, patellofemoral ligaments) do not fail here.
 double failureLoad(const std::string& ligament) {
   if (ligament == "ACL" || ligament == "PCL") return 2160.0;
-  if (ligament == "MCL") return 799.0;
   if (ligament == "LCL") return 392.0;
   return 0.0;
 }
 
-// The fibre failure strain at which the ligament, stretched uniformly, carries its failure load
-// with the Lenhart stiffnesses: F = sum(k_i) (e_f - e_t / 2) in the linear region. Taking the
-// strain from the load keeps the failure consistent with the model's own stiffness (a measured
-// elongation at failure belongs to another specimen's stiffness and reference length).
+// The MCL's fibres fail at the ultimate strain of human MCL tissue in tension along its fibres,
+// 17.1 +- 1.5 % (Quapp & Weiss 1998, parameters.md 3.3), in every bundle (ADR 0024). A failure
+// strain derived from Wilson 2012's 799 N (elderly donors, 500 mm/min) at uniform stretch, 0.13,
+// broke the deep and posterior-oblique fibres at 4-5 deg of valgus and the knee at 30 N*m.
+constexpr double kMclFailureStrain = 0.171;
+
+// The superficial MCL's bundles are three times as stiff as in Lenhart 2015 (1500 N/strain, not
+// 500): calibrated to Ball et al. 2020's valgus restraints at full extension, where the deep MCL
+// resists 12 % of 8 N*m (ADR 0024). With Lenhart's stiffnesses (500 N/strain in every MCL
+// bundle) the short deep and posterior-oblique bundles held 27 % and 19 % and the superficial
+// 23 % (Ball: 40-54 %).
+constexpr double kSuperficialMclStiffnessScale = 3.0;
+
+// The fibre failure strain of the ACL, PCL and LCL: the strain at which the ligament, stretched
+// uniformly, carries its failure load with the Lenhart stiffnesses: F = sum(k_i) (e_f - e_t / 2) in
+// the linear region. Taking the strain from the load keeps the failure consistent with the model's
+// own stiffness (a measured elongation at failure belongs to another specimen's stiffness and
+// reference length).
 double defaultFailureStrain(const std::string& ligament,
                             const std::vector<LigamentFibreParams>& fibres) {
+  if (ligament == "MCL") return kMclFailureStrain;
   double load = failureLoad(ligament), k = 0.0;
   if (load <= 0.0) return 1e9;
   for (const auto& f : fibres) k += f.stiffness;
@@ -315,6 +330,7 @@ class LegBuilder {
       LigamentFibreParams f;
       f.name = t.text(r, "bundle");
       f.stiffness = t.number(r, "stiffness_N_per_strain") * ov.stiffnessScale;
+      if (f.name.starts_with("MCLs")) f.stiffness *= kSuperficialMclStiffnessScale;
       f.slackLength = t.number(r, "slack_length_m") * sKnee_;
       f.failureStrain = ov.failureStrain;  // < 0: the default, set below once the group is read
       if (ov.ruptureStrainWidth > 0.0) f.ruptureStrainWidth = ov.ruptureStrainWidth;

@@ -3,15 +3,17 @@
 literature.md cites with a number, one row per target: case, quantity, model, target with its
 source, tolerance, pass.
 
-    tools/validation_table.py [--legsim build/legsim] [--out docs/validation.md]
-                              [--frontal DIR] [--quick]
+    tools/validation_table.py [--legsim build/legsim] [--tests build/tests/legsim_tests]
+                              [--out docs/validation.md] [--frontal DIR] [--quick]
 
 Tolerance: the source's SD where it gives one, else +-15 % (the project's rule; Soni 2006's
 A-LEMS figures are a model's, so +-15 %). "at least" and "below" targets are one-sided. Every
 case runs at its shipped step with `legsim run`; the frontal FE replays (Li 2021) take 3 min
 each, so they are read from DIR/<case>/summary.json when --frontal DIR is given (made with
 `legsim run <scenario> --out DIR/<case>` for the six cases of FRONTAL below) and left out
-otherwise. --quick leaves out the FE bone-bending component tests (about 60 s). It also writes
+otherwise. Ball 2020's valgus restraints come from a static analysis in the test binary
+(--tests; tests/validation/test_knee_valgus_restraints.cpp prints them). --quick leaves out the
+FE bone-bending component tests (about 60 s). It also writes
 the summary of the result into README.md between its validation markers (--readme).
 """
 import argparse
@@ -59,6 +61,17 @@ class Run:
         """Glued sections of the rigid bones that broke (ADR 0022), in order of time."""
         events = sorted(self.summary.get("rigid_fractures", []), key=lambda e: e["time_s"])
         return [f"{e['element']} at {1e3 * e['time_s']:.1f} ms" for e in events]
+
+    def last_failure(self, ligament):
+        """Time of the ligament's last fibre failure (its rupture when all failed), s; None."""
+        times = [e["time_s"] for e in self.summary.get("ligament_failures", [])
+                 if e["element"] == ligament]
+        return max(times) if times else None
+
+    def peak_until(self, channel, end):
+        """Largest |value| of the channel up to time `end` (s), from channels.csv."""
+        c = self.channels()
+        return max(abs(x) for t, x in zip(c["time"], c[channel]) if t <= end + 1e-12)
 
     def channels(self):
         if self._channels is None:
@@ -108,6 +121,11 @@ class Table:
         self.rows.append((case, quantity, f"{model:.3g} {unit}", f"< {target:g} {unit}",
                           "one-sided", source, model < target))
 
+    def within(self, case, quantity, model, low, high, source, unit=""):
+        """A reported range: low <= model <= high."""
+        self.rows.append((case, quantity, f"{model:.3g} {unit}", f"{low:g}-{high:g} {unit}",
+                          "the range", source, low <= model <= high))
+
     def same(self, case, quantity, model, target, source):
         self.rows.append((case, quantity, model, target, "exact", source, model == target))
 
@@ -155,13 +173,38 @@ def kerrigan(t, legsim, work):
            failed[0] if failed else "none", "right.MCL", "Soni 2007; Bose 2004")
     t.same("Kerrigan four-point valgus bending", "ligaments with a failed fibre",
            ", ".join(failed) or "none", "right.MCL", "Bose 2004: the MCL the only structure injured")
-    peak = max(abs(x) for x in bend.channels()["right.tibia.upper.bending_moment"])
-    t.near("Kerrigan four-point valgus bending", "knee bending moment peak", peak, 134, 7,
-           "Funk 2003 knee failure moment, 134 +- 7 N*m", "N*m")
+    # Funk's figure is the moment at failure: the peak until the MCL has ruptured (its last fibre;
+    # the end of the run if it holds). Afterwards the cruciates carry a knee bent past 30 deg.
+    rupture = bend.last_failure("right.MCL") or bend.channels()["time"][-1]
+    peak = bend.peak_until("right.tibia.upper.bending_moment", rupture)
+    t.near("Kerrigan four-point valgus bending", "knee bending moment peak until the MCL ruptures",
+           peak, 134, 7, "Funk 2003 knee failure moment, 134 +- 7 N*m", "N*m")
     shear = run(legsim, work, "kerrigan_knee_shear")
     failed = shear.failed()
     t.same("Kerrigan shear", "first ligament to fail", failed[0] if failed else "none",
            "right.ACL", "Soni 2007")
+
+
+def valgus_restraints(t, tests):
+    """Ball 2020's valgus restraints, from the posing analysis of
+    tests/validation/test_knee_valgus_restraints.cpp (its `ball2020 ...` lines)."""
+    out = subprocess.run([tests, "--gtest_also_run_disabled_tests", "--gtest_filter=Ball2020.*"],
+                         capture_output=True, text=True).stdout
+    rows = {}
+    for line in out.splitlines():
+        if line.startswith("ball2020 "):
+            f = dict(kv.split("=") for kv in line.split()[1:])
+            rows[int(f["flexion"])] = {k: float(v) for k, v in f.items()}
+    ball = "Ball 2020, 12 knees, 8 N*m valgus"
+    r = rows[0]
+    t.near("valgus laxity, extension", "deep MCL share of the restraint (calibration)",
+           100 * r["MCLd"], 12, 0.15, ball + " (the sMCL stiffness is fitted to it, ADR 0024)",
+           "%", True)
+    t.near("valgus laxity, extension", "posterior-oblique + posterior capsule share",
+           100 * (r["MCLp"] + r["pCAP"]), 16, 0.15, ball, "%", True)
+    for flexion in (0, 30, 60, 90):
+        t.within(f"valgus laxity, {flexion} deg flexion", "superficial MCL share of the restraint",
+                 100 * rows[flexion]["MCLs"], 40, 54, ball + ": 40-54 % across 0-90 deg", "%")
 
 
 def braking(t, legsim, work):
@@ -249,6 +292,8 @@ def update_readme(path, t, passed, version):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("--legsim", default="build/legsim")
+    ap.add_argument("--tests", default="build/tests/legsim_tests",
+                    help="the test binary, for the rows computed by its analyses (Ball 2020)")
     ap.add_argument("--out", default="docs/validation.md")
     ap.add_argument("--work", default="/tmp/legsim_validation")
     ap.add_argument("--frontal", help="directory with the six frontal FE runs, A0 ... C1")
@@ -258,6 +303,7 @@ def main():
     t = Table()
     pedestrian(t, a.legsim, a.work)
     kerrigan(t, a.legsim, a.work)
+    valgus_restraints(t, a.tests)
     braking(t, a.legsim, a.work)
     if not a.quick:
         bending(t, a.legsim, a.work)

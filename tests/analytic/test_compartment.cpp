@@ -261,10 +261,17 @@ friction = 0.6
 )") + (intrudes ? std::string("[pedal.intrusion]") + kIntrusion : "");
 }
 
+// The foot's height averaged over the run's last 100 ms (the free leg keeps swinging on it).
 double footHeight(const std::string& support) {
   ScenarioRun run(legsim::loadScenario(pressedFoot(support), "foot.toml", {}));
-  run.run();
-  return run.sim().system().p_WB(run.model().findBody("right.foot")).y();
+  const int foot = run.model().findBody("right.foot");
+  double sum = 0.0;
+  int samples = 0;
+  run.run(-1.0, [&](const legsim::Simulation& sim) {
+    if (sim.time() < run.model().endTime - 0.1) return;
+    sum += sim.system().p_WB(foot).y(), ++samples;
+  });
+  return sum / samples;
 }
 
 }  // namespace
@@ -287,21 +294,33 @@ TEST(Intrusion, PlateFollowsItsTableAndLiftsTheFoot) {
   EXPECT_LT(std::abs(run.sim().energy().error()), 0.01 * run.sim().energyScale());
 }
 
+// The free leg (no pelvis, no gravity) keeps swinging on the foot after the base has stopped, and
+// its inertia adds some +-30 N to the pedal force at any instant: force, travel and lift are
+// averaged over the last 100 ms (the instant at 400 ms had passed by chance).
 TEST(Intrusion, PedalMovesWithItsBaseAndItsSpringStillCarriesThePress) {
   ScenarioRun run(legsim::loadScenario(pressedFoot(pedal(true)), "foot.toml", {}));
-  run.run();
+  const int foot = run.model().findBody("right.foot");
+  double force = 0.0, travel = 0.0, height = 0.0;
+  int samples = 0;
+  run.run(-1.0, [&](const legsim::Simulation& sim) {
+    if (sim.time() < run.model().endTime - 0.1) return;
+    force += run.value("pedal.force"), travel += run.value("pedal.travel");
+    height += sim.system().p_WB(foot).y();
+    ++samples;
+  });
+  force /= samples, travel /= samples, height /= samples;
   const auto& sys = run.sim().system();
   const double base = sys.p_WB(run.model().findBody("pedal_base")).y() -
                       run.model().bodies[run.model().findBody("pedal_base")].p_WB.y();
-  const double lift = sys.p_WB(run.model().findBody("right.foot")).y() - footHeight(pedal(false));
+  const double lift = height - footHeight(pedal(false));
   std::printf(
-      "  base moved %.4f mm, foot lifted %.4f mm, pedal force %.2f N, travel %.3f mm, "
-      "balance %.2e of %.1f J\n",
-      base * 1e3, lift * 1e3, run.value("pedal.force"), run.value("pedal.travel") * 1e3,
-      run.sim().energy().error(), run.sim().energyScale());
+      "  base moved %.4f mm; over the last 100 ms: foot lifted %.4f mm, pedal force %.2f N, "
+      "travel %.3f mm; balance %.2e of %.1f J\n",
+      base * 1e3, lift * 1e3, force, travel * 1e3, run.sim().energy().error(),
+      run.sim().energyScale());
   EXPECT_NEAR(base, 0.020, 1e-12);
   EXPECT_NEAR(lift, 0.020, 1e-4);
-  EXPECT_NEAR(run.value("pedal.force"), 500.0, 5.0);
-  EXPECT_NEAR(run.value("pedal.travel"), 0.010, 1e-4);
+  EXPECT_NEAR(force, 500.0, 5.0);
+  EXPECT_NEAR(travel, 0.010, 1e-4);
   EXPECT_LT(std::abs(run.sim().energy().error()), 0.01 * run.sim().energyScale());
 }

@@ -91,8 +91,8 @@ TEST(SweepCli, ShippedExampleSweepsExpandAndLoad) {
 // `legsim run --convergence` (issue 22 item 3): the run, the same at half the step, and the
 // outputs compared. Kajzer bending at 20 km/h converges (docs/convergence.md): exit 0, nothing
 // flagged; so does the default scenario over its impact window (ADR 0021). Read over its whole
-// 150 ms run (criteria.window = "run") it flags the knee shear, whose whole-run peak comes after
-// the knee has failed (99.5 ms at 0.1 ms, 71.2 ms at 0.05 ms): exit 4.
+// 150 ms run (criteria.window = "run") its outputs move by up to 1.4 % (session 9; until ADR 0024
+// the knee shear's whole-run peak moved by more than 5 %), so a 0.1 % tolerance flags some: exit 4.
 TEST(RunCli, ConvergenceCheckComparesTheHalfStepRun) {
   auto dir = freshDir("run_convergence");
   const std::string out = (dir / "bending").string(), log = (dir / "log.txt").string();
@@ -110,8 +110,9 @@ TEST(RunCli, ConvergenceCheckComparesTheHalfStepRun) {
       << readFile(log);
   EXPECT_NE(readFile(impact + "/convergence.json").find("\"flagged\": 0"), std::string::npos);
   const std::string folded = (dir / "whole_run").string();
-  EXPECT_EQ(legsimCli("run --convergence --quiet --set 'criteria.window=\"run\"' --out " + folded +
-                      " > " + log + " 2>&1"),
+  EXPECT_EQ(legsimCli("run --convergence --tolerance 0.1 --quiet --set 'criteria.window=\"run\"' "
+                      "--out " +
+                      folded + " > " + log + " 2>&1"),
             4);
   EXPECT_NE(readFile(log).find("right.knee.shear_displacement"), std::string::npos);
   EXPECT_NE(readFile(log).find("<- moved"), std::string::npos) << readFile(log);

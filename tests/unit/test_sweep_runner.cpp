@@ -215,8 +215,9 @@ TEST(SweepRunner, ARowHoldsTheCriteriaAndPeaksOfTheSameRun) {
 }
 
 // `legsim sweep --convergence` (issue 22 item 3): every case rerun at half its step, the outputs
-// compared. The default scenario converges over its impact window; read over the whole run, peaks
-// that come after the knee has failed move (the LCL force, the ACL elongation) and are named.
+// compared. The default scenario converges over its impact window (nothing past 5 %); read over
+// the whole run its outputs move by up to 1.4 % (session 9), so at a 0.1 % tolerance some are
+// flagged and named.
 TEST(SweepRunner, StepCheckColumnsFlagTheOutputsThatMoved) {
   SweepSpec s = parseSweep(R"([sweep]
 name = "check"
@@ -237,7 +238,9 @@ base = "pedestrian_below_knee_passive"
     EXPECT_NE(it, header.end()) << name;
     return it - header.begin();
   };
-  CaseRow impact = runCase(s, s.cases[0]), run = runCase(s, s.cases[1]);
+  CaseRow impact = runCase(s, s.cases[0]);
+  s.stepCheckTolerance = 0.001;
+  CaseRow run = runCase(s, s.cases[1]);
   ASSERT_EQ(impact.fields.size(), header.size());
   EXPECT_GT(std::stoi(impact.fields[column("step_check.compared [1]")]), 40);
   EXPECT_EQ(impact.fields[column("step_check.flagged [1]")], "0");

@@ -50,6 +50,29 @@ TEST(KerriganKnee, FourPointValgusBendingFailsTheMclWithAUniformMoment) {
   EXPECT_NEAR(tibia, femur, 0.25 * std::max(tibia, femur));
 }
 
+// Funk 2003's knee failure moment, 134 +- 7 N*m (3 knees, parameters.md 3.4): the peak moment
+// until the MCL has ruptured (its last fibre; after that the cruciates carry a knee bent past
+// 30 deg, which is not a failure moment). Missed: 71.8 N*m at 18.7 deg (session 9, ADR 0024), 54 %
+// of it; 30 N*m before ADR 0024, when the MCL's short deep and posterior-oblique fibres took most
+// of the valgus load and failed at 4-5 deg. What is left is not known: the MCL now fails at its
+// tissue's strain (Quapp & Weiss 1998) with its restraint shares calibrated to Ball 2020; the
+// ligaments have no rate dependence (van Dommelen 2005: stiffer at impact rates, numbers not
+// found), and Funk's three knees failed by femoral epiphysis fracture or soft tissue.
+TEST(KerriganKnee, DISABLED_ValgusFailureMomentMatchesFunk2003) {
+  ScenarioRun run("kerrigan_knee_bending");
+  double peak = 0.0;
+  bool ruptured = false;
+  run.run(-1.0, [&](const legsim::Simulation& s) {
+    if (ruptured) return;
+    peak = std::max(peak, std::abs(run.value("right.tibia.upper.bending_moment")));
+    int failed = 0;
+    for (const auto& e : s.events())
+      failed += e.element == "right.MCL" && e.kind == legsim::ElementEvent::Kind::Failure;
+    ruptured = failed == 16;  // the MCL's 16 Lenhart fibres
+  });
+  EXPECT_NEAR(peak, 134.0, 7.0);
+}
+
 TEST(KerriganKnee, ShearFailsTheAclFirst) {
   ScenarioRun run("kerrigan_knee_shear");
   auto at = atFirstFailure(

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/Math.h"
+#include "injury/CfcFilter.h"
 #include "injury/Criteria.h"
 #include "injury/StepRefinement.h"
 #include "injury/Summary.h"
@@ -44,13 +45,44 @@ double resolution(const std::string& unit) {
   return 0.005;  // dimensionless: the Tibia Index, risks
 }
 
+// A femur section's moment at the peak |axial force| (Li 2021) is only as well defined as the
+// peak's time: over the samples whose |axial force| is within the force resolution (10 N) of the
+// peak, any could be the peak at another step, so the moment's range over them is the output's
+// resolution. In Kajzer shear the compression peak is that flat while the moment swings from 38
+// to 75 N*m within 0.5 ms (session 9). Both CFC 600, as the criterion reads them.
+double momentAtPeakAxialResolution(const ScenarioRun& run, const std::string& section) {
+  const ChannelRecorder& rec = run.sim().recorder();
+  const auto& t = rec.historyTimes();
+  if (t.size() < 2) return 0.0;
+  const double rate = static_cast<double>(t.size() - 1) / (t.back() - t.front());
+  const double end = run.sim().window().end();
+  auto filtered = [&](const std::string& name) {
+    return cfcFilter(rec.history(rec.find(name)), rate, 600.0);
+  };
+  const auto axial = filtered("right.femur.upper.axial_force");
+  const auto moment = filtered(section + ".bending_moment");
+  double peak = 0.0;
+  for (size_t i = 0; i < t.size() && t[i] <= end; ++i) peak = std::max(peak, std::abs(axial[i]));
+  double lo = 1e300, hi = -1e300;
+  for (size_t i = 0; i < t.size() && t[i] <= end; ++i)
+    if (std::abs(axial[i]) >= peak - resolution("N"))
+      lo = std::min(lo, moment[i]), hi = std::max(hi, moment[i]);
+  return hi - lo;
+}
+
 // What a user reads (injury/StepRefinement.h, as `legsim run --convergence` compares them), from
 // the run's summary over its window.
 Outputs readOutputs(const ScenarioRun& run) {
   Outputs out;
   const auto criteria = evaluateRunCriteria(run.sim().recorder(), {"right."});
-  for (const auto& [name, o] : userOutputs(summaryJson(run.sim(), RunStatus{}, criteria)))
+  for (const auto& [name, o] : userOutputs(summaryJson(run.sim(), RunStatus{}, criteria))) {
     out[name] = {o.value, resolution(o.unit)};
+    const std::string suffix = ".bending_moment_at_peak_axial";
+    if (name.ends_with(suffix) && name.find("section_") != std::string::npos)
+      out[name].floor =
+          std::max(out[name].floor,
+                   momentAtPeakAxialResolution(run, name.substr(0, name.size() - suffix.size())));
+  }
   return out;
 }
 
@@ -75,6 +107,8 @@ void expectConverged(const Case& c) {
     runs.push_back(readOutputs(run));
   }
   ASSERT_EQ(runs[0].size(), runs[3].size()) << "an output appears at one step only";
+  for (auto& [name, o3] : runs[3])  // a resolution seen at any step holds for all
+    for (int k = 0; k < 3; ++k) o3.floor = std::max(o3.floor, runs[k][name].floor);
   ASSERT_TRUE(runs[3].count("right.tibia.upper.tibia_index_revised"));
   for (const auto& [name, o3] : runs[3]) {
     SCOPED_TRACE(name);
@@ -87,8 +121,9 @@ void expectConverged(const Case& c) {
       const double r = d2 / d3;
       converged = v3 + d3 / (r - 1.0);
     }
-    std::printf("    %-40s %12.6g %12.6g %12.6g %12.6g  -> %12.6g (%+.2f %%)\n", name.c_str(), v0,
-                v1, v2, v3, converged, 100.0 * (v0 - converged) / converged);
+    std::printf("    %-40s %12.6g %12.6g %12.6g %12.6g  -> %12.6g (%+.2f %%), floor %g\n",
+                name.c_str(), v0, v1, v2, v3, converged, 100.0 * (v0 - converged) / converged,
+                floor);
     EXPECT_LE(std::abs(d3), 0.5 * std::abs(d1) + floor)
         << "steps h..h/8: " << v0 << " " << v1 << " " << v2 << " " << v3;
     EXPECT_LE(std::abs(v0 - converged), 0.05 * std::abs(converged) + floor)
