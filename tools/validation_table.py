@@ -11,8 +11,8 @@ A-LEMS figures are a model's, so +-15 %). "at least" and "below" targets are one
 case runs at its shipped step with `legsim run`; the frontal FE replays (Li 2021) take 3 min
 each, so they are read from DIR/<case>/summary.json when --frontal DIR is given (made with
 `legsim run <scenario> --out DIR/<case>` for the six cases of FRONTAL below) and left out
-otherwise. Ball 2020's valgus restraints come from a static analysis in the test binary
-(--tests; tests/validation/test_knee_valgus_restraints.cpp prints them). --quick leaves out the
+otherwise. Ball 2020's restraints and Markolf's laxity come from static analyses in the test
+binary (--tests; tests/validation/test_knee_restraints.cpp prints them). --quick leaves out the
 FE bone-bending component tests (about 60 s). It also writes
 the summary of the result into README.md between its validation markers (--readme).
 """
@@ -185,26 +185,45 @@ def kerrigan(t, legsim, work):
            "right.ACL", "Soni 2007")
 
 
-def valgus_restraints(t, tests):
-    """Ball 2020's valgus restraints, from the posing analysis of
-    tests/validation/test_knee_valgus_restraints.cpp (its `ball2020 ...` lines)."""
-    out = subprocess.run([tests, "--gtest_also_run_disabled_tests", "--gtest_filter=Ball2020.*"],
+def knee_restraints(t, tests):
+    """Ball 2020's restraints and Markolf's laxity, from the static analyses of
+    tests/validation/test_knee_restraints.cpp (its `ball2020 ...` and `markolf ...` lines)."""
+    out = subprocess.run([tests, "--gtest_also_run_disabled_tests",
+                          "--gtest_filter=Ball2020.*:Markolf.*"],
                          capture_output=True, text=True).stdout
-    rows = {}
+    ball, laxity = {}, {}
     for line in out.splitlines():
-        if line.startswith("ball2020 "):
-            f = dict(kv.split("=") for kv in line.split()[1:])
-            rows[int(f["flexion"])] = {k: float(v) for k, v in f.items()}
-    ball = "Ball 2020, 12 knees, 8 N*m valgus"
-    r = rows[0]
-    t.near("valgus laxity, extension", "deep MCL share of the restraint (calibration)",
-           100 * r["MCLd"], 12, 0.15, ball + " (the sMCL stiffness is fitted to it, ADR 0024)",
-           "%", True)
-    t.near("valgus laxity, extension", "posterior-oblique + posterior capsule share",
-           100 * (r["MCLp"] + r["pCAP"]), 16, 0.15, ball, "%", True)
+        words = line.split()
+        if not words or words[0] not in ("ball2020", "markolf"):
+            continue
+        f = dict(kv.split("=") for kv in words[1:])
+        if words[0] == "ball2020":
+            key = (f.pop("load"), int(f.pop("flexion")))
+            ball[key] = {k: float(v) for k, v in f.items()}
+        else:
+            laxity[int(f["flexion"])] = float(f["laxity_mm"])
+    src = "Ball 2020, 12 knees"
+    v = ball[("valgus", 0)]
+    t.near("valgus 8 N*m, extension", "deep MCL share (calibration)", 100 * v["MCLd"], 12, 0.15,
+           src + " (the sMCL stiffness is fitted to it, ADR 0024)", "%", True)
+    t.near("valgus 8 N*m, extension", "posterior-oblique + posterior capsule share",
+           100 * (v["MCLp"] + v["pCAP"]), 16, 0.15, src, "%", True)
     for flexion in (0, 30, 60, 90):
-        t.within(f"valgus laxity, {flexion} deg flexion", "superficial MCL share of the restraint",
-                 100 * rows[flexion]["MCLs"], 40, 54, ball + ": 40-54 % across 0-90 deg", "%")
+        t.within(f"valgus 8 N*m, {flexion} deg flexion", "superficial MCL share",
+                 100 * ball[("valgus", flexion)]["MCLs"], 40, 54, src + ": 40-54 % at 0-90 deg", "%")
+    for flexion in (0, 30, 60, 90):
+        d = ball[("anterior_drawer", flexion)]
+        t.within(f"anterior drawer 90 N, {flexion} deg flexion", "ACL share",
+                 100 * (d["ACLam"] + d["ACLpl"]), 63, 77, src + ": 63-77 % at 0-90 deg", "%")
+        t.within(f"anterior drawer 90 N, {flexion} deg flexion", "superficial MCL share",
+                 100 * d["MCLs"], 4, 7, src + ": 4-7 %", "%")
+    d = ball[("posterior_drawer", 0)]
+    t.near("posterior drawer 90 N, extension", "posterior-oblique + posterior capsule share",
+           100 * (d["MCLp"] + d["pCAP"]), 10, 0.15, src, "%", True)
+    for flexion, target in ((0, 7.9), (20, 9.6), (90, 7.4)):
+        t.near(f"AP laxity +-200 N, {flexion} deg flexion", "total drawer", laxity[flexion],
+               target, 0.15, "Markolf (ACL-absent study's 49 controls; derived from the "
+               "abstract's differences)", "mm", True)
 
 
 def braking(t, legsim, work):
@@ -303,7 +322,7 @@ def main():
     t = Table()
     pedestrian(t, a.legsim, a.work)
     kerrigan(t, a.legsim, a.work)
-    valgus_restraints(t, a.tests)
+    knee_restraints(t, a.tests)
     braking(t, a.legsim, a.work)
     if not a.quick:
         bending(t, a.legsim, a.work)
