@@ -180,13 +180,16 @@ TEST(Ball2020, SuperficialMclIsThePrimaryValgusRestraintAt30Deg) {
 }
 
 // Missed: 31 % at 60 deg and 8 % at 90 deg (session 9), where the deep MCL and the
-// posterior-oblique bundles take over (22 % and 29 % at 90 deg). The model's superficial MCL
-// slackens with flexion; a likely cause, not yet checked, is the medial condyle sphere's drop,
-// half the femur mesh's (docs/model.md, Tibiofemoral contact), which sets how far the tibia comes
-// toward the flexion axis in flexion. Ball 2020 find it the primary valgus restraint at every
-// angle, and an 18-knee sectioning study of 2006 (AJSM, "The role
-// of the medial collateral ligament and posteromedial capsule in controlling knee laxity",
-// acemap.info/paper/284702759) dominant from 30 to 90 deg.
+// posterior-oblique bundles take over (22 % and 29 % at 90 deg). Measured on the posed, unloaded
+// knee: the superficial MCL's posterior fibres slacken with flexion (MCLs3, 4, 6: +0.02-0.03 strain
+// at 0 deg, -0.17, -0.08, -0.10 at 90 deg), as Willinger et al. 2020 found (KSSTA, 10 knees, "the
+// posterior sMCL slackened with flexion"); but its anterior fibres (MCLs1, 2), which Willinger
+// found to lengthen with flexion, lengthen only to 30 deg (+0.03) and are back near slack at 90
+// deg (+0.01, -0.01). So at 90 deg no superficial fibre is taut. The cause (the Lenhart
+// attachments against this model's flexion path, set by the condyle spheres) is not yet known.
+// Ball 2020 find the superficial MCL the primary valgus restraint at every angle, and an 18-knee
+// sectioning study of 2006 (AJSM, "The role of the medial collateral ligament and posteromedial
+// capsule in controlling knee laxity", acemap.info/paper/284702759) dominant from 30 to 90 deg.
 TEST(Ball2020, DISABLED_SuperficialMclIsThePrimaryValgusRestraintAt60And90Deg) {
   for (double flexion : {60.0, 90.0}) {
     Restraints r = reported(Load::Valgus, flexion);
