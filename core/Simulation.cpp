@@ -331,6 +331,10 @@ EnergyReport Simulation::applyElements(std::vector<double>& history) {
     sum.dissipationPower += r.dissipationPower;
     sum.inputPower += r.inputPower;
   }
+  // The broken bones' hinges, releasing their moment (ADR 0025).
+  const EnergyReport hinges = fractures_->apply(*sys_);
+  sum.stored += hinges.stored;
+  sum.dissipatedState += hinges.dissipatedState;
   // Before the loads reach ODE (and before the prescribed bodies' are cleared): one pass over the
   // bodies; only a bad load pays for finding the element behind it.
   if (int b = bodyWithBadLoad(*sys_); b >= 0) reportBadLoad(b, history);
@@ -380,6 +384,7 @@ void Simulation::advance() {
   if (!sys_->finite()) throw DivergenceError(time_, nonFiniteBody(*sys_));
   accountConstraintWork();
   endSubstructureSteps();
+  fractures_->advanceHinges(time_, *sys_, fixtureFeedback_);
   sampleChannels();
   supersedeChannels();
   fractures_->update(time_, *sys_, fixtureJoints_, fixtureFeedback_, recorder_.values());

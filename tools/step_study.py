@@ -65,6 +65,13 @@ def outputs(summary):
     return out
 
 
+# The smallest ratio of successive changes (observed order 0.5) from which the Richardson
+# estimate is used: nearer 1 the values are not yet in their asymptotic range, and the estimate
+# c + d2 / (r - 1) grows without bound (kajzer_shear_40kmh: knee shear 49.89 / 49.01 / 48.75 /
+# 48.5 mm gave "44.67 mm converged", the LCL's 41.7 N gave 0.4 N). Then the finest value is used.
+MIN_RATIO = 2 ** 0.5
+
+
 def richardson(a, b, c):
     """Converged estimate and observed order from three values at steps h, h/2, h/4."""
     d1, d2 = b - a, c - b
@@ -73,6 +80,8 @@ def richardson(a, b, c):
     r = d1 / d2
     if r <= 1.0:  # the increments do not shrink: no estimate beyond the finest value
         return c, float("nan")
+    if r < MIN_RATIO:  # order below 0.5: not yet asymptotic, c + d2 / (r - 1) would run away
+        return c, math.log2(r)
     return c + d2 / (r - 1.0), math.log2(r)
 
 

@@ -1,6 +1,7 @@
 // Long bones that break in rigid mode (ADR 0022, issue 16 item 5): a glued section breaks when its
 // load reaches the three-point-bending tolerance (Kerrigan 2003, Li 2021's appendix: tibia 254 N*m
-// with the revised TI's 12 kN in compression), and carries no bending afterwards.
+// with the revised TI's 12 kN in compression), and then lets its moment go over a release
+// rotation (ADR 0025) until it carries no bending.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -66,8 +67,9 @@ TEST(RigidFracture, TheUpperTibiaBreaksAtItsToleranceAndCarriesNoBendingAfter) {
   EXPECT_LT(t.breakTime, 5e-3);
   EXPECT_LT(t.indexBefore, 1.0);  // intact while below the tolerance
   EXPECT_GE(t.indexAt, 1.0);      // broken at the first step past it
-  // A ball joint carries no bending; what is left is its force times the drift of its anchor from
-  // the section point (the constraint error, about a millimetre at kilonewtons): 2 % of 254 N*m.
+  // Released (ADR 0025: within the first millisecond here), a ball joint carries no bending; what
+  // is left is its force times the drift of its anchor from the section point (the constraint
+  // error, about a millimetre at kilonewtons): 2 % of 254 N*m.
   EXPECT_LT(t.bendingAfter, 5.0) << "N*m";
   ASSERT_FALSE(t.fractures.empty());
   EXPECT_EQ(t.fractures.front().element, "right.tibia.upper");
@@ -80,4 +82,53 @@ TEST(RigidFracture, WithoutBoneFractureTheSectionCarriesMoreThanItsTolerance) {
   EXPECT_LT(t.breakTime, 0.0);
   EXPECT_TRUE(t.fractures.empty());
   EXPECT_GT(t.largestIndex, 1.2);  // the load a rigid, unbreakable tibia carried
+}
+
+namespace {
+
+// The standing pedestrian struck at the ankle (passive): the lower tibia section breaks at 5.9 ms.
+struct Release {
+  double breakTime = -1.0, momentAtBreak = 0.0, largestAfter = 0.0, impactorPeak = 0.0;
+  double finalRelease = 0.0;
+  bool monotonic = true;
+};
+
+Release traceLowerCut(const std::string& step) {
+  ScenarioRun run("pedestrian_at_ankle_passive", {"simulation.time_step=\"" + step + "\""});
+  Release r;
+  double previous = 0.0;
+  run.run(-1.0, [&](const Simulation& sim) {
+    const double m = std::abs(run.value("right.tibia.lower.bending_moment"));
+    const double release = run.value("right.tibia.lower.fracture_release");
+    const bool broken = run.value("right.tibia.lower.fractured") > 0.5;
+    if (broken && r.breakTime < 0.0) r.breakTime = sim.time(), r.momentAtBreak = m;
+    if (broken && sim.time() > r.breakTime) r.largestAfter = std::max(r.largestAfter, m);
+    r.monotonic = r.monotonic && release >= previous;
+    previous = r.finalRelease = release;
+  });
+  r.impactorPeak = run.peak("impactor.force").maxValue;
+  return r;
+}
+
+}  // namespace
+
+// After the break the hinge takes over the moment the section broke at (scaled back to the
+// tolerance) and lets it go: the section never carries more than its tolerance again, the release
+// never heals, and it completes.
+TEST(RigidFracture, TheBrokenSectionLetsItsMomentGoOverItsReleaseRotation) {
+  const Release r = traceLowerCut("0.1 ms");
+  ASSERT_GT(r.breakTime, 0.0) << "the lower tibia did not break";
+  std::printf("  broke at %.2f ms; after: largest moment %.1f N*m (tolerance 254); release %.3f\n",
+              1e3 * r.breakTime, r.largestAfter, r.finalRelease);
+  EXPECT_LT(r.largestAfter, 254.0 + 5.0);  // + the ball's drift, as above
+  EXPECT_TRUE(r.monotonic);
+  EXPECT_EQ(r.finalRelease, 1.0);
+}
+
+// Why the release (ADR 0025): with the moment dropped in one step the impactor force peaked at
+// 2911 N at 0.1 ms and 2338 N at 0.05 ms (2300 N converged). Now 2299 / 2287 N (2286 N at h/8).
+TEST(RigidFracture, TheAftermathOfAFractureConvergesInTheStep) {
+  const Release h = traceLowerCut("0.1 ms"), half = traceLowerCut("0.05 ms");
+  EXPECT_NEAR(h.breakTime, half.breakTime, 0.1e-3);
+  EXPECT_NEAR(h.impactorPeak, half.impactorPeak, 0.01 * half.impactorPeak);
 }

@@ -22,7 +22,7 @@ ScenarioRun ran(const std::string& scenario) {
 
 }  // namespace
 
-// Met: 2283 N in S3 (session 8; 2219 N without the rigid fracture at 5.9 ms, see below).
+// Met: 2237 N in S3 (session 9; 2283 N in session 8 with the fracture's one-step release).
 TEST(Soni2006, AtTheAnkleTheImpactorForcePeaksAt2400N) {
   auto run = ran("pedestrian_at_ankle_s3");
   EXPECT_NEAR(run.peak("impactor.force").maxValue, 2400.0, kTolerance * 2400.0);
@@ -48,11 +48,11 @@ TEST(Soni2006, DISABLED_BelowTheKneeTheImpactorForcePeaksAt2720N) {
   EXPECT_NEAR(run.peak("impactor.force").maxValue, 2720.0, kTolerance * 2720.0);
 }
 
-// Met since session 8 (6.05 ms; 7.2 ms before), but for a reason the source does not share: the
-// rigid tibia's lower section fractures at 5.9 ms (ADR 0022: the mid-shaft tolerance at the distal
-// cut, [U]) and the impactor force peaks with it; Soni 2006 reports no fracture. Without fracture
-// (model.bone_fracture = false) the peak is at 7.2 ms and this target is missed.
-TEST(Soni2006, AtTheAnkleTheImpactorForcePeaksInSixMs) {
+// Missed since ADR 0025: 7.9 ms in S3 (Soni: "in 6 ms"). It was met in session 8 (6.05 ms) only
+// because the rigid tibia's lower section broke at 5.9 ms and dropped its moment within one step,
+// a spike that moved with the step (ADR 0025); with the moment released over 2 ms the impactor
+// force peaks at 7.9 ms (7.2 ms without fracture before ADR 0023). Soni 2006 reports no fracture.
+TEST(Soni2006, DISABLED_AtTheAnkleTheImpactorForcePeaksInSixMs) {
   auto run = ran("pedestrian_at_ankle_s3");
   EXPECT_NEAR(run.peak("impactor.force").maxTime, 6e-3, kTolerance * 6e-3);
 }

@@ -6,7 +6,8 @@
 //    output's resolution (a ligament peak found at one step or the next, an onset time at step
 //    resolution);
 //  - that the shipped step is within 5 % (or the floor) of the converged value, the Richardson
-//    extrapolation of the last three steps where they converge monotonically, else the h/8 value.
+//    extrapolation of the last three steps where they converge monotonically with an observed
+//    order of at least 0.5, else the h/8 value.
 // The same table, for every shipped case, comes from tools/convergence_table.py
 // (docs/convergence.md).
 #include <gtest/gtest.h>
@@ -117,7 +118,9 @@ void expectConverged(const Case& c) {
                  v3 = o3.value, floor = o3.floor;
     const double d1 = v1 - v0, d3 = v3 - v2, d2 = v2 - v1;
     double converged = v3;
-    if (d2 != 0.0 && d3 != 0.0 && d2 * d3 > 0.0 && std::abs(d3) < std::abs(d2)) {
+    // Richardson only from an observed order of 0.5 (tools/step_study.py MIN_RATIO): below it the
+    // values are not asymptotic and the estimate runs away.
+    if (d2 != 0.0 && d3 != 0.0 && d2 * d3 > 0.0 && std::abs(d3) * std::sqrt(2.0) <= std::abs(d2)) {
       const double r = d2 / d3;
       converged = v3 + d3 / (r - 1.0);
     }
@@ -140,6 +143,13 @@ TEST(StepConvergence, DefaultScenarioPedestrianBelowKnee) {
 TEST(StepConvergence, KajzerShear20kmh) { expectConverged({"kajzer_shear_20kmh", 1e-4}); }
 
 TEST(StepConvergence, KajzerBending20kmh) { expectConverged({"kajzer_bending_20kmh", 1e-4}); }
+
+// Not here: pedestrian_at_ankle_passive, whose lower tibia breaks at 5.9 ms (ADR 0022). Since ADR
+// 0025 the fracture's own aftermath converges (tests/regression/test_rigid_fracture.cpp: the
+// impactor's peak within 1 % from h to h/2; +0.6 % against the converged value, the lower Tibia
+// Index +1.8 %), but two peaks come at the window's end (15.9 ms), still rising in the knee that
+// the broken leg folds: PCL 183 / 195 / 219 / 228 N and lower femur bending 40.5 / 36.0 / 35.7
+// / 35.7 N*m from h to h/8 (session 9). docs/convergence.md shows the case.
 
 // The 40 muscles in S1 (reflexes on) at their 25 us step.
 TEST(StepConvergence, PedestrianBelowKneeS1) {
