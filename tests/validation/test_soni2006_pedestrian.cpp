@@ -28,16 +28,17 @@ TEST(Soni2006, AtTheAnkleTheImpactorForcePeaksAt2400N) {
   EXPECT_NEAR(run.peak("impactor.force").maxValue, 2400.0, kTolerance * 2400.0);
 }
 
-// Missed since ADR 0023: 7.0 ms in S3 ("about 5 ms"). The 4.55 ms before came with the pad
-// counted once per flesh shape it pressed (the knee sphere and the upper-leg and calf capsules:
-// 5394 N). Compressed once, the pad is softer and the leg takes longer to stop it; the remaining
-// gap is the leg's struck mass and the representative pad law (see the force test below).
+// Missed since ADR 0023: 7.15 ms in S3 ("about 5 ms"; 7.0 ms at ADR 0023, before ADR 0024).
+// The 4.55 ms before came with the pad counted once per flesh shape it pressed (the knee sphere and
+// the upper-leg and calf capsules: 5394 N). Compressed once, the pad is softer and the leg takes
+// longer to stop it; the remaining gap is the leg's struck mass and the representative pad law (see
+// the force test below).
 TEST(Soni2006, DISABLED_BelowTheKneeTheImpactorForcePeaksAboutFiveMsAfterContact) {
   auto run = ran("pedestrian_below_knee_s3");
   EXPECT_NEAR(run.peak("impactor.force").maxTime, 5e-3, kTolerance * 5e-3);
 }
 
-// Missed: 3791 N, 1.39 times the target (5394 N before ADR 0023, the pad counted once per flesh
+// Missed: 3829 N, 1.41 times the target (5394 N before ADR 0023, the pad counted once per flesh
 // shape). What is left: the leg's effective mass at the struck point, about 2 kg where a
 // 20 kg impactor that peaks at 2720 N in 5 ms sees 1.3 kg (reduced mass F / (v omega)): the
 // tibial eminence couples the femur into the first milliseconds of shear (3.4 kN on the medial
