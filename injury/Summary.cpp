@@ -47,13 +47,31 @@ json boneRegions(const ChannelRecorder& rec, std::map<std::string, json>& fractu
   return out;
 }
 
-json criteriaJson(const std::vector<Criterion>& list) {
+// A peak in the last step of its span (the window, or the run) is the span's edge, not a peak:
+// the value was still rising when the span closed, and moves with where it closes.
+struct SpanEnd {
+  double end = 0.0, step = 0.0;
+  bool at(double t) const { return t >= end - 1.5 * step; }
+};
+
+// The run.log line's ending: the flag of a peak at the span's end, and the newline.
+std::string stillRising(const SpanEnd& span, double t) {
+  return span.at(t) ? " at the window's end: still rising\n" : "\n";
+}
+
+SpanEnd windowEnd(const Simulation& sim) {
+  const EvaluationWindow& w = sim.window();
+  return {w.closed() ? w.end() : sim.time(), sim.model().timeStep};
+}
+
+json criteriaJson(const std::vector<Criterion>& list, const SpanEnd& span) {
   json out = json::array();
   for (const auto& c : list)
     out.push_back({{"name", c.name},
                    {"value", c.value},
                    {"unit", c.unit},
                    {"time_s", c.time},
+                   {"at_window_end", span.at(c.time)},
                    {"threshold", c.threshold},
                    {"source", c.source}});
   return out;
@@ -99,6 +117,7 @@ nlohmann::json summaryJson(const Simulation& sim, const RunStatus& status,
   }
   j["headline"] = headlines;
   json peaks = json::object();
+  const SpanEnd span = windowEnd(sim);
   for (int c = 0; c < rec.size(); ++c) {
     const auto& spec = rec.spec(c);
     const auto& p = rec.peak(c);
@@ -106,8 +125,10 @@ nlohmann::json summaryJson(const Simulation& sim, const RunStatus& status,
     peaks[spec.name] = {{"unit", spec.unit},
                         {"max", p.maxValue},
                         {"max_time_s", p.maxTime},
+                        {"max_at_window_end", span.at(p.maxTime)},
                         {"min", p.minValue},
                         {"min_time_s", p.minTime},
+                        {"min_at_window_end", span.at(p.minTime)},
                         {"whole_run",
                          {{"max", run.maxValue},
                           {"max_time_s", run.maxTime},
@@ -138,8 +159,8 @@ nlohmann::json summaryJson(const Simulation& sim, const RunStatus& status,
   j["reflexes"] = reflexes;
   j["activation_releases"] = releases;
   j["model_notes"] = sim.model().notes;
-  j["criteria"] = criteriaJson(criteriaLists.window);
-  j["criteria_whole_run"] = criteriaJson(criteriaLists.wholeRun);
+  j["criteria"] = criteriaJson(criteriaLists.window, span);
+  j["criteria_whole_run"] = criteriaJson(criteriaLists.wholeRun, {sim.time(), m.timeStep});
   if (std::string note = criteriaNote(sim.recorder()); !note.empty()) j["criteria_note"] = note;
   j["references"] = rateReferences(m, rec);
   const EnergyBalance& e = sim.energy();
@@ -174,6 +195,7 @@ std::string summaryTable(const Simulation& sim, const RunStatus& status,
   os << "scenario " << m.name
      << (status.completed ? "" : "  (STOPPED EARLY: " + status.message + ")") << "\n";
   os << "  peaks and criteria over the window " << sim.window().describe(sim.time()) << "\n";
+  const SpanEnd span = windowEnd(sim);
   for (const auto& h : m.headlines) {
     int c = rec.find(h.channel);
     if (c < 0) continue;
@@ -183,9 +205,9 @@ std::string summaryTable(const Simulation& sim, const RunStatus& status,
     std::string u = unit;
     if (unit == "rad") shown *= 1.0 / kDeg, u = "deg";
     if (unit == "m") shown *= 1e3, u = "mm";
-    std::snprintf(line, sizeof line, "  %-44s %10.1f %-4s at %6.1f ms\n", h.label.c_str(), shown,
+    std::snprintf(line, sizeof line, "  %-44s %10.1f %-4s at %6.1f ms", h.label.c_str(), shown,
                   u.c_str(), p.time * 1e3);
-    os << line;
+    os << line << stillRising(span, p.time);
   }
   for (int c = 0; c < rec.size(); ++c) {
     const auto& name = rec.spec(c).name;
@@ -194,9 +216,9 @@ std::string summaryTable(const Simulation& sim, const RunStatus& status,
     for (const char* l : {".ACL.", ".PCL.", ".MCL.", ".LCL."})
       if (name.find(l) != std::string::npos) ligament = true;
     if (!ligament) continue;
-    std::snprintf(line, sizeof line, "  %-44s %10.1f N    at %6.1f ms\n", ("peak " + name).c_str(),
+    std::snprintf(line, sizeof line, "  %-44s %10.1f N    at %6.1f ms", ("peak " + name).c_str(),
                   rec.peak(c).maxValue, rec.peak(c).maxTime * 1e3);
-    os << line;
+    os << line << stillRising(span, rec.peak(c).maxTime);
   }
   auto events = sim.events();
   for (const auto& e : events)
@@ -228,11 +250,11 @@ std::string summaryTable(const Simulation& sim, const RunStatus& status,
     std::snprintf(line, sizeof line, "  %-44s %10.*f %-4s at %6.1f ms", c.name.c_str(),
                   unitless ? 2 : 0, c.value, unitless ? "" : c.unit.c_str(), c.time * 1e3);
     os << line;
-    if (c.threshold > 0)
-      std::snprintf(line, sizeof line, " (limit %g)\n", c.threshold);
-    else
-      std::snprintf(line, sizeof line, "\n");
-    os << line;
+    if (c.threshold > 0) {
+      std::snprintf(line, sizeof line, " (limit %g)", c.threshold);
+      os << line;
+    }
+    os << stillRising(span, c.time);
   }
   std::snprintf(line, sizeof line,
                 "  energy balance error %.3g J of %.3g J; %ld steps in %.2f s wall\n",

@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "core/Error.h"
 #include "core/EvaluationWindow.h"
 #include "core/Simulation.h"
 #include "injury/Criteria.h"
+#include "injury/Summary.h"
 #include "input/Embedded.h"
 #include "input/Scenario.h"
 
@@ -163,4 +165,28 @@ TEST(EvaluationWindow, CriteriaTableErrorsNameTheKey) {
   EXPECT_NE(errorOf({"criteria.margin=\"-5 ms\""}).find("criteria.margin"), std::string::npos);
   EXPECT_EQ(errorOf({"criteria.window=\"fixed\"", "criteria.end=\"60 ms\""}), "");
   EXPECT_EQ(errorOf({"criteria.margin=\"5 ms\""}), "");
+}
+
+// A peak in the window's last step is the window's edge (session 9): in the at-ankle case the
+// window closes 10 ms after the lower tibia breaks (15.9 ms) with the PCL still loading;
+// summary.json flags it, not the impactor's peak at 8 ms.
+TEST(EvaluationWindow, APeakInTheWindowsLastStepIsFlagged) {
+  auto m = loadScenarioFile("pedestrian_at_ankle_passive");
+  Simulation sim(*m);
+  sim.recorder().keepHistory(criteriaChannels({"right."}));
+  sim.run();
+  ASSERT_TRUE(sim.window().closed());
+  const auto j = summaryJson(sim, RunStatus{}, evaluateRunCriteria(sim.recorder(), {"right."}));
+  const auto& pcl = j["peaks"]["right.PCL.force"];
+  EXPECT_NEAR(pcl["max_time_s"].get<double>(), sim.window().end(), 1.5 * m->timeStep);
+  EXPECT_TRUE(pcl["max_at_window_end"].get<bool>());
+  EXPECT_FALSE(j["peaks"]["impactor.force"]["max_at_window_end"].get<bool>());
+  bool flaggedCriterion = false;
+  for (const auto& c : j["criteria"]) {
+    EXPECT_EQ(c["at_window_end"].get<bool>(),
+              c["time_s"].get<double>() >= sim.window().end() - 1.5 * m->timeStep)
+        << c["name"];
+    flaggedCriterion = flaggedCriterion || c["at_window_end"].get<bool>();
+  }
+  EXPECT_TRUE(flaggedCriterion);  // the femur's bending, still rising at 15.9 ms
 }
