@@ -72,7 +72,9 @@ def main():
         "Richardson estimate from the last three steps where their order is at least 0.5, else",
         "the h/8 value; 'error': the shipped",
         f"step against it. Outputs whose shipped-step error passes {100 * TOLERANCE:.0f} % are in bold.",
-        "Forces in N, moments in N*m, angles in deg, shear in mm, times in ms. Whole-run peaks after",
+        "Forces in N, moments in N*m, angles in deg, shear in mm, times in ms. '(at the window's",
+        "end)': at one of the steps the value came in the window's last step (summary.json",
+        "`at_window_end`), still rising: the window's edge, not a peak. Whole-run peaks after",
         "the window (the folded knee) are not targets (ADR 0019, 0021). Each element's order and",
         "why: the Convergence section of docs/model.md.",
         "",
@@ -101,7 +103,10 @@ def main():
             flagged += bad
             order = f"{p:.2f}" if p == p else ""
             e = f"{100 * err:+.1f} %"
-            cells = [f"{n} [{unit}]"] + [fmt(v) for v in vals] + [order, fmt(est),
+            # A value in the window's last step at some step is the window's edge, not a peak.
+            edge = any(len(r.get(n, ())) > 2 and r[n][2] for r in rows)
+            label = f"{n} [{unit}]" + (" (at the window's end)" if edge else "")
+            cells = [label] + [fmt(v) for v in vals] + [order, fmt(est),
                                                                    f"**{e}**" if bad else e]
             lines.append("| " + " | ".join(cells) + " |")
         lines.append("")

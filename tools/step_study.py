@@ -30,7 +30,7 @@ def run_case(legsim, scenario, step_ms, overrides, out_dir):
 
 
 def outputs(summary):
-    """The outputs a user reads, name -> (value, unit): those of injury/StepRefinement.h
+    """The outputs a user reads, name -> (value, unit[, at the window's end]): those of injury/StepRefinement.h
     (userOutputs, what `legsim run --convergence` compares), with the criteria narrowed to the
     headline ones (TI, femur bending and compression) and the knee channels in mm and deg, so the
     table stays readable; and the count of failed fibres."""
@@ -43,18 +43,23 @@ def outputs(summary):
             return None
         return p["max"] if abs(p["max"]) >= abs(p["min"]) else p["min"]
 
+    def edge(channel):  # the value came in the window's last step (summary.json, session 9)
+        p = peaks[channel]
+        key = "max_at_window_end" if abs(p["max"]) >= abs(p["min"]) else "min_at_window_end"
+        return bool(p.get(key, False))
+
     for name, p in sorted(peaks.items()):
         if name.endswith((".ACL.force", ".PCL.force", ".MCL.force", ".LCL.force")):
-            out[name] = (p["max"], "N")
+            out[name] = (p["max"], "N", bool(p.get("max_at_window_end", False)))
         elif name.endswith((".knee.bending_angle",)):
-            out[name] = (math.degrees(largest(name)), "deg")
+            out[name] = (math.degrees(largest(name)), "deg", edge(name))
         elif name.endswith((".knee.shear_displacement",)):
-            out[name] = (1000 * largest(name), "mm")
+            out[name] = (1000 * largest(name), "mm", edge(name))
         elif name == "impactor.force" or name.endswith(".impactor.force"):
-            out[name] = (p["max"], "N")
+            out[name] = (p["max"], "N", bool(p.get("max_at_window_end", False)))
     for c in summary.get("criteria", []):
         if c["name"].endswith(("tibia_index_revised", "bending_moment_peak", "axial_compression")):
-            out[c["name"]] = (c["value"], c["unit"])
+            out[c["name"]] = (c["value"], c["unit"], bool(c.get("at_window_end", False)))
     # Failures inside the evaluation window (ADR 0021), and where the window closed.
     window = summary.get("evaluation_window", {}).get("end_s", float("inf"))
     times = [e["time_s"] for e in summary.get("ligament_failures", []) if e["time_s"] <= window]
