@@ -136,8 +136,7 @@ constexpr double kPosingLoad = 5.0;
 
 }  // namespace
 
-KneeRest poseKneeAtRest(Model& m, const KneeBodies& k, const PoseEnergyTerm& tibiaExtra) {
-  KneeRest out;
+PosingProblem tibiaPosingProblem(const Model& m, const KneeBodies& k) {
   const BodySpec& tibiaBody = m.bodies[k.tibia[0]];
   PosingProblem tibia;
   tibia.bodies = {k.tibia[0], k.tibia[1], k.tibia[2]};
@@ -149,7 +148,13 @@ KneeRest poseKneeAtRest(Model& m, const KneeBodies& k, const PoseEnergyTerm& tib
       elementsNamed(m, k.prefix,
                     {"MCL", "ACL", "PCL", "LCL", "PFL", "capsule", "knee.medial_condyle",
                      "knee.lateral_condyle", "knee.flexion_stop", "knee.extension_stop"});
-  tibia.load_W = kPosingLoad * tibiaBody.R_WB.col(1);
+  return tibia;
+}
+
+KneeRest poseKneeAtRest(Model& m, const KneeBodies& k, const PoseEnergyTerm& tibiaExtra) {
+  KneeRest out;
+  PosingProblem tibia = tibiaPosingProblem(m, k);
+  tibia.load_W = kPosingLoad * tibia.axes_W.col(1);
   tibia.tether = kPosingTether;
   tibia.extra = tibiaExtra;
   out.tibia = settlePose(m, tibia);

@@ -54,6 +54,13 @@ struct KneeRest {
   Vec3 tibiaShift_T = Vec3::Zero();  // the tibia's translation in its starting frame, m
 };
 
+// The tibia's posing problem without load or tether: the tibia's pieces (and the foot) moved
+// about the tibial knee centre in its axes, turning in varus-valgus and axially with the flexion
+// held, against the knee's ligaments, condyle contacts and stops. poseKneeAtRest adds its posing
+// load and tether; a laxity analysis adds its test load
+// (tests/validation/test_knee_restraints.cpp).
+PosingProblem tibiaPosingProblem(const Model& m, const KneeBodies& k);
+
 // The knee at rest for its flexion (ADR 0011): the tibia (with the foot) moved, its flexion held,
 // to where its ligaments, condyle contacts and knee stops are in equilibrium with a 5 N posing load
 // along its axis; then the patella to where its tendon, ligaments and contact are. `tibiaExtra`

@@ -75,23 +75,27 @@ const Vec3 kToeTip(0.190, -0.044, 0.009);  // MTP joint (0.1300, -0.0440, 0.0090
 // Patella mass, Rajagopal 2016 (0.0862 kg in a 75.34 kg model), scaled with body mass.
 constexpr double kPatellaMassFraction = 0.0862 / 75.34;
 
-// Failure loads of the knee ligaments (tension to failure of the whole ligament), N:
-// ACL: Woo 1991, 2160 N (young specimens, tibia-ACL-femur along the ligament axis);
-// PCL: taken equal to the ACL (Kennedy 1976: the PCL is at least as strong as the ACL);
-// LCL: Wilson 2012, 392 N.
-// The MCL fails in strain instead (kMclFailureStrain). The other structures (capsule, PFL,
-// patellar tendon, patellofemoral ligaments) do not fail here.
-double failureLoad(const std::string& ligament) {
-  if (ligament == "ACL" || ligament == "PCL") return 2160.0;
-  if (ligament == "LCL") return 392.0;
-  return 0.0;
-}
+// How each knee ligament fails: at a tissue's ultimate strain, or at the strain at which the
+// ligament, stretched uniformly, carries its whole-ligament failure load (below). The other
+// structures (capsule, PFL, patellar tendon, patellofemoral ligaments) do not fail here.
+struct LigamentFailure {
+  double strain = 0.0;  // fibre strain at failure onset; 0: from the load
+  double load = 0.0;    // N, tension to failure of the whole ligament
+};
 
-// The MCL's fibres fail at the ultimate strain of human MCL tissue in tension along its fibres,
-// 17.1 +- 1.5 % (Quapp & Weiss 1998, parameters.md 3.3), in every bundle (ADR 0024). A failure
-// strain derived from Wilson 2012's 799 N (elderly donors, 500 mm/min) at uniform stretch, 0.13,
-// broke the deep and posterior-oblique fibres at 4-5 deg of valgus and the knee at 30 N*m.
-constexpr double kMclFailureStrain = 0.171;
+LigamentFailure ligamentFailure(const std::string& ligament) {
+  // ACL: Woo 1991, 2160 N (young specimens, tibia-ACL-femur along the ligament axis).
+  // PCL: taken equal to the ACL (Kennedy 1976: the PCL is at least as strong as the ACL).
+  if (ligament == "ACL" || ligament == "PCL") return {0.0, 2160.0};
+  // LCL: Wilson 2012, 392 N.
+  if (ligament == "LCL") return {0.0, 392.0};
+  // MCL: the ultimate strain of human MCL tissue in tension along its fibres, 17.1 +- 1.5 %
+  // (Quapp & Weiss 1998, parameters.md 3.3), in every bundle (ADR 0024). A failure strain
+  // derived from Wilson 2012's 799 N (elderly donors, 500 mm/min) at uniform stretch, 0.13, broke
+  // the deep and posterior-oblique fibres at 4-5 deg of valgus and the knee at 30 N*m.
+  if (ligament == "MCL") return {0.171, 0.0};
+  return {};
+}
 
 // The superficial MCL's bundles are three times as stiff as in Lenhart 2015 (1500 N/strain, not
 // 500): calibrated to Ball et al. 2020's valgus restraints at full extension, where the deep MCL
@@ -100,18 +104,19 @@ constexpr double kMclFailureStrain = 0.171;
 // 23 % (Ball: 40-54 %).
 constexpr double kSuperficialMclStiffnessScale = 3.0;
 
-// The fibre failure strain of the ACL, PCL and LCL: the strain at which the ligament, stretched
-// uniformly, carries its failure load with the Lenhart stiffnesses: F = sum(k_i) (e_f - e_t / 2) in
-// the linear region. Taking the strain from the load keeps the failure consistent with the model's
-// own stiffness (a measured elongation at failure belongs to another specimen's stiffness and
-// reference length).
+// The fibre failure strain: the tissue's where it is known, else the strain at which the
+// ligament, stretched uniformly, carries its failure load with the Lenhart stiffnesses:
+// F = sum(k_i) (e_f - e_t / 2) in the linear region. Taking the strain from the load keeps the
+// failure consistent with the model's own stiffness (a measured elongation at failure belongs to
+// another specimen's stiffness and reference length).
 double defaultFailureStrain(const std::string& ligament,
                             const std::vector<LigamentFibreParams>& fibres) {
-  if (ligament == "MCL") return kMclFailureStrain;
-  double load = failureLoad(ligament), k = 0.0;
-  if (load <= 0.0) return 1e9;
+  const LigamentFailure failure = ligamentFailure(ligament);
+  if (failure.strain > 0.0) return failure.strain;
+  if (failure.load <= 0.0) return 1e9;
+  double k = 0.0;
   for (const auto& f : fibres) k += f.stiffness;
-  return load / k + 0.5 * fibres.front().transitionStrain;
+  return failure.load / k + 0.5 * fibres.front().transitionStrain;
 }
 
 // Cartilage contact: elastic foundation of a sphere of radius R on a layer of thickness h and
@@ -485,6 +490,7 @@ class LegBuilder {
     const double F = thigh_.length;
     auto alongF = [&](double f) { return knee_F_ * f; };
     auto alongT = [&](double f) { return ankle_T_ * f; };
+    const size_t firstFlesh = shapes_.flesh.size();
     shapes_.flesh.push_back(
         makeCapsule(s_.prefix + "thigh", femur_[1], alongF(0.25), alongF(0.75), r(0.50)));
     shapes_.flesh.push_back(makeSphere(s_.prefix + "knee", femur_[2],
@@ -498,8 +504,8 @@ class LegBuilder {
     // The leg's flesh is one skin: a pad that presses the knee sphere and the upper-leg capsule
     // at once is compressed once (ADR 0023). One skin per leg: a bumper striking both legs
     // compresses its foam at each.
-    for (auto& shape : shapes_.flesh)
-      if (shape.name.starts_with(s_.prefix)) shape.skin = s_.z > 0 ? 0 : 1;
+    for (size_t i = firstFlesh; i < shapes_.flesh.size(); ++i)
+      shapes_.flesh[i].skin = s_.z > 0 ? 0 : 1;
     if (!o_.foot) return;
     // Soles: the heel (two points 40 mm apart, representative of a 60-70 mm wide heel; one heel
     // point let the standing foot roll on the line to a metatarsal head) and the first and fifth

@@ -93,15 +93,19 @@ EnergyReport PaddedContact::apply(RigidSystem& sys, double* h, const StepContext
   std::array<double, kMaxSkinPieces> share;  // w_i = dd/dd_i
   for (const auto& group : pieces_) {
     double deepest = 0.0;
+    size_t touching = 0, only = 0;
     for (size_t k = 0; k < group.size(); ++k) {
       touches[k] = touch(sys, b_[group[k]]);
       deepest = std::max(deepest, touches[k].depth);
+      if (touches[k].depth > 0.0) ++touching, only = k;
     }
-    // The pad's deflection d and rate d-dot over the skin's pieces (the header; one piece: its
-    // own). Scaled by the deepest so that d_i^p cannot underflow.
-    double d = deepest, rate = touches[0].rate;
-    share[0] = 1.0;
-    if (group.size() > 1) {
+    // The pad's deflection d and rate d-dot over the skin's pieces (the header). With one piece
+    // touching (most steps) they are its own, as the smooth maximum gives exactly; the powers are
+    // scaled by the deepest so that d_i^p cannot underflow.
+    double d = deepest, rate = touches[only].rate;
+    std::fill_n(share.begin(), group.size(), 0.0);
+    share[only] = 1.0;
+    if (touching > 1) {
       double sum = 0.0;
       for (size_t k = 0; k < group.size(); ++k)
         if (touches[k].depth > 0.0) sum += std::pow(touches[k].depth / deepest, kSkinExponent);

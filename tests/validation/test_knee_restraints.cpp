@@ -29,12 +29,6 @@ namespace {
 constexpr double kValgusMoment = 8.0;  // N*m, Ball 2020's laxity loads
 constexpr double kDrawerForce = 90.0;  // N
 
-int bodyNamed(const Model& m, const std::string& name) {
-  for (size_t b = 0; b < m.bodies.size(); ++b)
-    if (m.bodies[b].name == name) return static_cast<int>(b);
-  throw std::runtime_error("no body " + name);
-}
-
 const KneeFrames& kneeFrames(const Model& m) {
   for (const auto& p : m.probes)
     if (auto* k = dynamic_cast<const KneeProbe*>(p.get())) return k->frames();
@@ -81,22 +75,17 @@ Restraints restraints(Load load, double flexionDeg, double drawerForce = kDrawer
   auto m = loadScenarioFile("kerrigan_knee_bending", {"posture.right.knee_flexion=\"" +
                                                       std::to_string(flexionDeg) + " deg\""});
   const KneeFrames& k = kneeFrames(*m);
-  const std::vector<int> tibia = {bodyNamed(*m, "right.tibia_prox"),
-                                  bodyNamed(*m, "right.tibia_shaft"),
-                                  bodyNamed(*m, "right.tibia_dist")};
+  KneeBodies bodies;  // the isolated knee: no foot
+  bodies.prefix = "right.";
+  int i = 0;
+  for (const char* piece : {"right.tibia_prox", "right.tibia_shaft", "right.tibia_dist"})
+    bodies.tibia[i++] = m->findBody(piece);
+  const std::vector<int> tibia(bodies.tibia, bodies.tibia + 3);
   auto sys0 = makeInitialSystem(*m);
   const double bending0 = measureKnee(*sys0, k).bending, drawer0 = drawer(*sys0, k);
-  PosingProblem p;
-  p.bodies = tibia;
-  p.pivot_W = m->bodies[tibia[0]].p_WB;
-  p.axes_W = m->bodies[tibia[0]].R_WB;
-  p.turns = {true, true, false};  // valgus and axial rotation free, the flexion held
-  for (int e = 0; e < static_cast<int>(m->elements.size()); ++e) {
-    const std::string& n = m->elements[e]->name();
-    for (const char* s : {"MCL", "ACL", "PCL", "LCL", "PFL", "capsule", "knee.medial_condyle",
-                          "knee.lateral_condyle", "knee.flexion_stop", "knee.extension_stop"})
-      if (n == std::string("right.") + s) p.elements.push_back(e);
-  }
+  // The knee posing's problem (its ligaments, contacts and stops; valgus and axial rotation free,
+  // the flexion held), with the test's load instead of the posing load.
+  PosingProblem p = tibiaPosingProblem(*m, bodies);
   const double pull = load == Load::AnteriorDrawer ? drawerForce : -drawerForce;
   auto displacement = [&](const RigidSystem& sys) {
     return load == Load::Valgus ? measureKnee(sys, k).bending - bending0 : drawer(sys, k) - drawer0;

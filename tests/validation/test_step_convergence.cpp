@@ -51,38 +51,49 @@ double resolution(const std::string& unit) {
 // peak, any could be the peak at another step, so the moment's range over them is the output's
 // resolution. In Kajzer shear the compression peak is that flat while the moment swings from 38
 // to 75 N*m within 0.5 ms (session 9). Both CFC 600, as the criterion reads them.
-double momentAtPeakAxialResolution(const ScenarioRun& run, const std::string& section) {
-  const ChannelRecorder& rec = run.sim().recorder();
-  const auto& t = rec.historyTimes();
-  if (t.size() < 2) return 0.0;
-  const double rate = static_cast<double>(t.size() - 1) / (t.back() - t.front());
-  const double end = run.sim().window().end();
-  auto filtered = [&](const std::string& name) {
-    return cfcFilter(rec.history(rec.find(name)), rate, 600.0);
-  };
-  const auto axial = filtered("right.femur.upper.axial_force");
-  const auto moment = filtered(section + ".bending_moment");
-  double peak = 0.0;
-  for (size_t i = 0; i < t.size() && t[i] <= end; ++i) peak = std::max(peak, std::abs(axial[i]));
-  double lo = 1e300, hi = -1e300;
-  for (size_t i = 0; i < t.size() && t[i] <= end; ++i)
-    if (std::abs(axial[i]) >= peak - resolution("N"))
-      lo = std::min(lo, moment[i]), hi = std::max(hi, moment[i]);
-  return hi - lo;
-}
+class MomentAtPeakAxialResolution {
+ public:
+  explicit MomentAtPeakAxialResolution(const ScenarioRun& run) : rec_(run.sim().recorder()) {
+    const auto& t = rec_.historyTimes();
+    if (t.size() < 2) return;
+    rate_ = static_cast<double>(t.size() - 1) / (t.back() - t.front());
+    const double end = run.sim().window().end();
+    const auto axial = filtered("right.femur.upper.axial_force");
+    double peak = 0.0;
+    for (size_t i = 0; i < t.size() && t[i] <= end; ++i) peak = std::max(peak, std::abs(axial[i]));
+    for (size_t i = 0; i < t.size() && t[i] <= end; ++i)
+      if (std::abs(axial[i]) >= peak - resolution("N")) nearPeak_.push_back(i);
+  }
+  // The range of the section's moment over the samples that could be the axial peak.
+  double operator()(const std::string& section) const {
+    if (nearPeak_.empty()) return 0.0;
+    const auto moment = filtered(section + ".bending_moment");
+    double lo = 1e300, hi = -1e300;
+    for (size_t i : nearPeak_) lo = std::min(lo, moment[i]), hi = std::max(hi, moment[i]);
+    return hi - lo;
+  }
+
+ private:
+  std::vector<double> filtered(const std::string& name) const {
+    return cfcFilter(rec_.history(rec_.find(name)), rate_, 600.0);
+  }
+  const ChannelRecorder& rec_;
+  double rate_ = 0.0;
+  std::vector<size_t> nearPeak_;  // the axial force filtered once per run, not once per section
+};
 
 // What a user reads (injury/StepRefinement.h, as `legsim run --convergence` compares them), from
 // the run's summary over its window.
 Outputs readOutputs(const ScenarioRun& run) {
   Outputs out;
   const auto criteria = evaluateRunCriteria(run.sim().recorder(), {"right."});
+  const MomentAtPeakAxialResolution atPeakAxial(run);
   for (const auto& [name, o] : userOutputs(summaryJson(run.sim(), RunStatus{}, criteria))) {
     out[name] = {o.value, resolution(o.unit)};
     const std::string suffix = ".bending_moment_at_peak_axial";
     if (name.ends_with(suffix) && name.find("section_") != std::string::npos)
       out[name].floor =
-          std::max(out[name].floor,
-                   momentAtPeakAxialResolution(run, name.substr(0, name.size() - suffix.size())));
+          std::max(out[name].floor, atPeakAxial(name.substr(0, name.size() - suffix.size())));
   }
   return out;
 }
